@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(dexrot VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact reference geometry for dexterous rotations of polygons")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DEXROT_BUILD_TESTS "Build the property suites and unit tests" ON)
+option(DEXROT_BUILD_TOOLS "Build the dexrot command line tool" ON)
+option(DEXROT_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(DEXROT_FUZZ "Build the fuzz harnesses as libFuzzer binaries (clang)" OFF)
+set(DEXROT_FUZZ_ENGINE "" CACHE STRING
+    "Link flags of the fuzzing engine (empty: -fsanitize=fuzzer; OSS-Fuzz passes $LIB_FUZZING_ENGINE)")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEXROT_GMP REQUIRED IMPORTED_TARGET gmp)
+pkg_check_modules(DEXROT_MPFR REQUIRED IMPORTED_TARGET mpfr)
+find_package(Boost 1.74 REQUIRED)
+
+add_subdirectory(core)
+
+if(DEXROT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+endif()
+
+if(DEXROT_BUILD_TESTS OR DEXROT_BUILD_TOOLS OR DEXROT_FUZZ)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CGAL REQUIRED)
+  add_subdirectory(properties/support)
+  add_subdirectory(tools)
+endif()
+
+if(DEXROT_BUILD_TESTS)
+  add_subdirectory(properties)
+  add_subdirectory(proofs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/tests/CMakeLists.txt)
+    add_subdirectory(core/tests)
+  endif()
+endif()
+
+add_subdirectory(fuzz)
+
+if(DEXROT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

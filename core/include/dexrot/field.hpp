@@ -1,0 +1,155 @@
+// field.hpp - the exact ordered field the core is generic over (SPEC 1, "Numbers").
+//
+// Every algorithm in core/ is a template over FT. FT must be an exact field
+// (+ - * / with no rounding). Predicates additionally need a total order
+// (< and ==). The default is GMP's rational through Boost.Multiprecision;
+// cpp_rational is the independent second backend for differential tests, and
+// dual numbers (dual.hpp) run the same algebra to take exact derivatives.
+#pragma once
+
+#include <boost/multiprecision/gmp.hpp>
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace dexrot {
+
+using Rational = boost::multiprecision::mpq_rational;   // default backend
+using CppRational = boost::multiprecision::cpp_rational; // independent backend
+
+/// Sign of an element of an ordered field: -1, 0 or +1.
+template <class FT>
+int sign_of(const FT& x) {
+  static const FT zero(0);
+  return (zero < x) - (x < zero);
+}
+
+/// Sign of an unevaluated Boost.Multiprecision expression (e.g. `s - 1`).
+template <class Tag, class A1, class A2, class A3, class A4>
+int sign_of(const boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4>& e) {
+  using Value = typename boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4>::result_type;
+  return sign_of(Value(e));
+}
+
+template <class FT>
+FT square(const FT& x) {
+  return x * x;
+}
+
+/// The error classes of the oracle protocol (SPEC 4). Every rejected input
+/// carries one of these, never a crash.
+enum class ErrorCode {
+  parse,
+  not_convex,
+  not_ccw,
+  degenerate,
+  not_on_edge,
+  parallel_edges,
+  bad_index,
+  unsupported,
+  too_large,
+  no_solution,
+};
+
+constexpr std::string_view code_name(ErrorCode c) {
+  switch (c) {
+    case ErrorCode::parse: return "parse";
+    case ErrorCode::not_convex: return "not_convex";
+    case ErrorCode::not_ccw: return "not_ccw";
+    case ErrorCode::degenerate: return "degenerate";
+    case ErrorCode::not_on_edge: return "not_on_edge";
+    case ErrorCode::parallel_edges: return "parallel_edges";
+    case ErrorCode::bad_index: return "bad_index";
+    case ErrorCode::unsupported: return "unsupported";
+    case ErrorCode::too_large: return "too_large";
+    case ErrorCode::no_solution: return "no_solution";
+  }
+  return "unknown";
+}
+
+/// Thrown for every input the model rejects; `code` names the class.
+class InputError : public std::runtime_error {
+ public:
+  InputError(ErrorCode code, const std::string& message)
+      : std::runtime_error(message), code_(code) {}
+  ErrorCode code() const { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+/// Lowest-terms text "p/q" (or "p" when q = 1) of a rational of either backend.
+template <class FT>
+std::string to_text(const FT& x) {
+  using boost::multiprecision::denominator;
+  using boost::multiprecision::numerator;
+  auto num = numerator(x);
+  auto den = denominator(x);
+  if (den == 1) return num.str();
+  return num.str() + "/" + den.str();
+}
+
+/// Upper bound on the characters of one rational in input text. Larger inputs
+/// are rejected with `too_large` instead of running for minutes.
+inline constexpr std::size_t max_rational_chars = 512;
+
+/// Parses "-3/4", "5", "+7", "0.125", "-.5", "12." exactly. Throws InputError(parse)
+/// on anything else, InputError(too_large) above max_rational_chars.
+template <class FT>
+FT parse_rational(std::string_view text) {
+  if (text.size() > max_rational_chars)
+    throw InputError(ErrorCode::too_large,
+                     "rational has " + std::to_string(text.size()) + " characters; the limit is " +
+                         std::to_string(max_rational_chars));
+  auto fail = [&](const char* why) -> FT {
+    throw InputError(ErrorCode::parse,
+                     std::string("bad rational \"") + std::string(text.substr(0, 64)) + "\": " + why);
+  };
+  if (text.empty()) return fail("empty");
+  std::size_t pos = 0;
+  bool negative = false;
+  if (text[0] == '-' || text[0] == '+') {
+    negative = text[0] == '-';
+    pos = 1;
+  }
+  auto digits = [&](std::size_t from) {
+    std::size_t e = from;
+    while (e < text.size() && text[e] >= '0' && text[e] <= '9') ++e;
+    return e;
+  };
+  using Int = decltype(boost::multiprecision::numerator(FT()));
+  // Boost reads "010" as octal: strip leading zeros so every literal is decimal.
+  auto to_int = [&](std::string_view s) {
+    while (s.size() > 1 && s.front() == '0') s.remove_prefix(1);
+    return s.empty() ? Int(0) : Int(std::string(s));
+  };
+  std::size_t e1 = digits(pos);
+  std::string_view int_part = text.substr(pos, e1 - pos);
+  FT value;
+  if (e1 == text.size()) {
+    if (int_part.empty()) return fail("no digits");
+    value = FT(to_int(int_part));
+  } else if (text[e1] == '/') {
+    std::size_t e2 = digits(e1 + 1);
+    std::string_view den = text.substr(e1 + 1, e2 - e1 - 1);
+    if (int_part.empty() || den.empty() || e2 != text.size()) return fail("expected p/q");
+    Int d = to_int(den);
+    if (d == 0) return fail("zero denominator");
+    value = FT(to_int(int_part), d);
+  } else if (text[e1] == '.') {
+    std::size_t e2 = digits(e1 + 1);
+    std::string_view frac = text.substr(e1 + 1, e2 - e1 - 1);
+    if ((int_part.empty() && frac.empty()) || e2 != text.size()) return fail("expected a decimal");
+    Int scale(1);
+    for (std::size_t k = 0; k < frac.size(); ++k) scale *= 10;
+    value = FT(to_int(int_part) * scale + to_int(frac), scale);
+  } else {
+    return fail("unexpected character");
+  }
+  return negative ? FT(-value) : value;
+}
+
+}  // namespace dexrot

@@ -1,0 +1,97 @@
+// polygon.hpp - validated strictly convex counterclockwise polygons (SPEC 1).
+//
+// Edge e_i runs from v_i to v_{i+1 mod n}; d_i = v_{i+1} - v_i; the outward
+// normal is n_i = (d_i.y, -d_i.x). The body frame is the input frame.
+#pragma once
+
+#include "dexrot/angle.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dexrot {
+
+template <class FT>
+class ConvexPolygon {
+ public:
+  /// Validates and stores. Throws InputError with code degenerate (fewer than
+  /// three vertices, a repeated vertex, three consecutive collinear vertices),
+  /// not_ccw (a strictly convex clockwise polygon) or not_convex (anything
+  /// else: a reflex vertex, a self-intersecting or multiply-winding outline).
+  explicit ConvexPolygon(std::vector<Point2<FT>> vertices) : v_(std::move(vertices)) { validate(); }
+
+  std::size_t size() const { return v_.size(); }
+  const std::vector<Point2<FT>>& vertices() const { return v_; }
+  const Point2<FT>& vertex(std::size_t i) const { return v_[i % v_.size()]; }
+  Vec2<FT> direction(std::size_t i) const { return vertex(i + 1) - vertex(i); }
+  Vec2<FT> outward_normal(std::size_t i) const {
+    Vec2<FT> d = direction(i);
+    return {d.y, -d.x};
+  }
+  Line2<FT> edge_line(std::size_t i) const { return {vertex(i), direction(i)}; }
+
+  /// Edge parameter of a body point on line e_i: 0 at v_i, 1 at v_{i+1}.
+  FT edge_parameter(std::size_t i, const Point2<FT>& p) const {
+    Vec2<FT> d = direction(i);
+    return dot(p - vertex(i), d) / squared_length(d);
+  }
+
+  /// The body point of edge parameter s on e_i.
+  Point2<FT> edge_point(std::size_t i, const FT& s) const { return vertex(i) + s * direction(i); }
+
+  /// True iff p lies on the closed edge e_i.
+  bool on_edge(std::size_t i, const Point2<FT>& p) const {
+    if (sign_of(cross(direction(i), p - vertex(i))) != 0) return false;
+    FT s = edge_parameter(i, p);
+    return sign_of(s) >= 0 && sign_of(s - FT(1)) <= 0;
+  }
+
+  bool edges_parallel(std::size_t i, std::size_t j) const {
+    return sign_of(cross(direction(i), direction(j))) == 0;
+  }
+
+  /// Throws bad_index unless 0 <= i < n.
+  void check_index(long long i, const char* name) const {
+    if (i < 0 || static_cast<std::size_t>(i) >= v_.size())
+      throw InputError(ErrorCode::bad_index, std::string("edge index ") + name + " = " + std::to_string(i) +
+                                                 " is outside 0.." + std::to_string(v_.size() - 1));
+  }
+
+ private:
+  void validate() const {
+    const std::size_t n = v_.size();
+    if (n < 3) throw InputError(ErrorCode::degenerate, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        if (v_[a] == v_[b])
+          throw InputError(ErrorCode::degenerate,
+                           "vertices " + std::to_string(a) + " and " + std::to_string(b) + " coincide");
+    int left = 0, right = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      int o = orientation(vertex(a), vertex(a + 1), vertex(a + 2));
+      if (o == 0)
+        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(a) + ", " +
+                                                    std::to_string((a + 1) % n) + ", " +
+                                                    std::to_string((a + 2) % n) + " are collinear");
+      (o > 0 ? left : right) += 1;
+    }
+    if (left != 0 && right != 0)
+      throw InputError(ErrorCode::not_convex, "the polygon turns both left and right: it is not convex");
+    // All turns agree; the edge directions must also wind exactly once, else
+    // the outline is a star (self-intersecting).
+    std::size_t wraps = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      int c = compare_arg(direction(a), direction(a + 1));
+      if ((left > 0 && c > 0) || (right > 0 && c < 0)) ++wraps;
+    }
+    if (wraps != 1)
+      throw InputError(ErrorCode::not_convex, "the outline winds " + std::to_string(wraps) +
+                                                  " times: it is self-intersecting, not convex");
+    if (right > 0)
+      throw InputError(ErrorCode::not_ccw, "the polygon is convex but clockwise; list its vertices counterclockwise");
+  }
+
+  std::vector<Point2<FT>> v_;
+};
+
+}  // namespace dexrot

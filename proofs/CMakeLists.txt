@@ -1,0 +1,1 @@
+# symbolic identities: filled in below

@@ -1,0 +1,84 @@
+// claims_test - one property per claim reading of SPEC 2 (test names carry the
+// claim ID). A claim the suite found to hold is a RapidCheck property over a
+// shrinkable choice vector; a claim found to fail must show a counterexample
+// within the case budget. Both report how many cases met the hypothesis, and
+// a property whose generator never reached its hypothesis (or a required
+// sub-case) fails as vacuous.
+#include "props.hpp"
+
+#include "dexrot/support/claims.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <iostream>
+
+using namespace dexrot::support;
+
+namespace {
+
+/// What the suite established for each reading (proofs/MODEL.md explains).
+std::string found(const Claim& c) {
+  if (c.id == "L1.printed_u" && c.reading != "corrected") return "fails";
+  if (c.id == "C2.1.direction" && c.reading != "corrected") return "fails";
+  if (c.id == "grip.force_closure" && c.reading == "printed_three_finger_grip") return "fails";
+  return "holds";
+}
+
+void report(const Claim& c, const Tally& t) {
+  std::cout << "[ claim    ] " << c.label() << ": " << t.cases << " cases, " << t.hypothesis << " met the hypothesis, "
+            << t.failures << " failed";
+  for (const auto& [tag, n] : t.tags) std::cout << "; " << tag << ": " << n;
+  std::cout << "\n";
+  testing::Test::RecordProperty("cases", static_cast<int>(t.cases));
+  testing::Test::RecordProperty("hypothesis_met", static_cast<int>(t.hypothesis));
+}
+
+class ClaimTest : public testing::TestWithParam<const Claim*> {};
+
+TEST_P(ClaimTest, AsFound) {
+  const Claim& claim = *GetParam();
+  Tally tally;
+  if (found(claim) == "holds") {
+    bool ok = rc::check(claim.label(), [&] {
+      ReplaySource src(dexrot::props::any_choices());
+      json query;
+      Outcome o = run_case(claim, src, &query);
+      tally.add(o);
+      RC_CLASSIFY(o.hypothesis, "hypothesis met");
+      if (o.hypothesis) {
+        RC_LOG() << "oracle query: " << query.dump() << "\nwitness: " << o.witness.dump() << "\n";
+        RC_ASSERT(o.holds);
+      }
+    });
+    EXPECT_TRUE(ok) << claim.label() << " failed; the shrunk oracle query is printed above";
+    EXPECT_EQ(tally.verdict(claim), "holds") << "no generated case met the hypothesis or a required sub-case";
+  } else {
+    const std::size_t n = dexrot::props::case_count();
+    for (std::size_t c = 0; c < n; ++c) {
+      PrngSource src(0x5eed0000 + c);
+      tally.add(run_case(claim, src));
+    }
+    EXPECT_GT(tally.hypothesis, 0u) << "vacuous: no case met the hypothesis";
+    EXPECT_GT(tally.failures, 0u) << claim.label() << " was expected to fail (see proofs/MODEL.md) but held on "
+                                  << tally.hypothesis << " cases";
+  }
+  report(claim, tally);
+}
+
+std::string test_name(const testing::TestParamInfo<const Claim*>& info) {
+  std::string s = info.param->id + "__" + info.param->reading;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+std::vector<const Claim*> claim_ptrs() {
+  std::vector<const Claim*> out;
+  for (const auto& c : all_claims()) out.push_back(&c);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Spec2, ClaimTest, testing::ValuesIn(claim_ptrs()), test_name);
+
+}  // namespace

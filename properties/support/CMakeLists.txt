@@ -1,0 +1,6 @@
+# dexrot_support: the one place generators and claim checks live. Properties,
+# `dexrot verify`, the corpus regenerator and the fuzz harnesses all use it.
+add_library(dexrot_support STATIC src/generators.cpp src/claims.cpp src/shrink.cpp)
+add_library(dexrot::support ALIAS dexrot_support)
+target_include_directories(dexrot_support PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(dexrot_support PUBLIC dexrot::core dexrot::io CGAL::CGAL PkgConfig::DEXROT_MPFR PkgConfig::DEXROT_GMP)

@@ -1,0 +1,67 @@
+// claims.hpp - the claims of SPEC 2 as executable checks.
+//
+// A claim (one reading of one statement of the paper) is a pair:
+//   generate: Source -> oracle query (JSON, SPEC 4), built so that the claim's
+//             hypothesis is met often (counted, never assumed);
+//   check:    oracle query -> Outcome (hypothesis met? holds? exact witness).
+// Because a check starts from an oracle query, a corpus entry is replayed by
+// calling the same check on its "input". Property suites, `dexrot verify`, the
+// corpus regenerator and the fuzz harnesses all run these functions.
+#pragma once
+
+#include "dexrot/support/source.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dexrot::support {
+
+using json = nlohmann::json;
+
+struct Outcome {
+  bool hypothesis = false;       ///< the instance meets the claim's hypothesis
+  bool holds = true;             ///< the conclusion holds (meaningful when hypothesis)
+  json witness = json::object(); ///< exact values showing what was found
+  std::vector<std::string> tags; ///< sub-cases reached (reported, some required)
+};
+
+enum class Expectation { holds, fails, to_find_out };
+const char* expectation_name(Expectation e);
+
+struct Claim {
+  std::string id;       ///< SPEC 2 claim ID, e.g. "L1.printed_u"
+  std::string reading;  ///< short slug of the reading, e.g. "printed_R"
+  std::string statement;  ///< the reading in words
+  std::string op;       ///< oracle op of the queries it generates
+  Expectation expected; ///< what SPEC 2 expected (the suite decides)
+  std::function<json(Source&)> generate;
+  std::function<Outcome(const json& query)> check;
+  /// Tags that must each be met at least once for a "holds" verdict (a
+  /// "sometimes" claim, or a sub-case the generator is required to reach).
+  std::vector<std::string> required_tags = {};
+
+  std::string label() const { return id + " [" + reading + "]"; }
+};
+
+/// Every claim, in SPEC 2 order.
+const std::vector<Claim>& all_claims();
+const Claim* find_claim(const std::string& id, const std::string& reading);
+
+/// Runs one generated case: draws a query from `src`, checks it. An InputError
+/// from a generated query is a generator bug and is rethrown.
+Outcome run_case(const Claim& claim, Source& src, json* query_out = nullptr);
+
+/// Aggregate over many cases of one claim.
+struct Tally {
+  std::size_t cases = 0, hypothesis = 0, failures = 0;
+  std::map<std::string, std::size_t> tags;
+  /// "holds", "fails", or "vacuous" (no case met the hypothesis or a required tag).
+  std::string verdict(const Claim& claim) const;
+  void add(const Outcome& o);
+};
+
+}  // namespace dexrot::support

@@ -1,0 +1,20 @@
+# dexrot_io: JSON conversions of exact values and the JSON Lines oracle
+# (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
+add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp)
+add_library(dexrot::io ALIAS dexrot_io)
+target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
+target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
+
+if(DEXROT_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
+  target_link_libraries(dexrot PRIVATE dexrot::io dexrot::support CLI11::CLI11)
+  install(TARGETS dexrot)
+endif()
+
+if(DEXROT_BUILD_TESTS)
+  add_executable(oracle_test io/oracle_test.cpp)
+  target_link_libraries(oracle_test PRIVATE dexrot::io GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
+endif()

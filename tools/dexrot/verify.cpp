@@ -1,0 +1,193 @@
+#include "verify.hpp"
+
+#include "dexrot/io/oracle.hpp"
+#include "dexrot/support/claims.hpp"
+#include "dexrot/support/shrink.hpp"
+
+#include <cctype>
+#include <chrono>
+#include <optional>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace dexrot::tool {
+
+using support::Claim;
+using support::json;
+using support::Outcome;
+
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+/// The seed of case `index` of a claim: independent of the other claims, so
+/// adding a claim changes nothing else.
+std::uint64_t case_seed(std::uint64_t seed, const Claim& claim, std::size_t index) {
+  return splitmix(splitmix(seed ^ fnv1a(claim.label())) + index);
+}
+
+struct Row {
+  const Claim* claim;
+  support::Tally tally;
+  std::string verdict;
+  std::string counterexample;  ///< corpus path, when written
+  std::string error;
+  double seconds = 0;
+};
+
+/// True iff the case replayed from `choices` meets the hypothesis and fails.
+bool fails_on(const Claim& claim, const support::Choices& choices) {
+  support::ReplaySource src(choices);
+  try {
+    Outcome o = support::run_case(claim, src);
+    return o.hypothesis && !o.holds;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string slug(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-') ? c : '_';
+  return out;
+}
+
+json corpus_entry(const Claim& claim, const support::Choices& choices, std::uint64_t seed, std::size_t cases,
+                  std::size_t case_index) {
+  support::ReplaySource src(choices);
+  json query;
+  Outcome o = support::run_case(claim, src, &query);
+  json entry;
+  entry["claim"] = claim.id;
+  entry["reading"] = claim.reading;
+  entry["statement"] = claim.statement;
+  entry["op"] = claim.op;
+  entry["input"] = query;
+  entry["witness"] = o.witness;
+  entry["found_by"] = {{"property", claim.label()},
+                       {"seed", seed},
+                       {"case", case_index},
+                       {"choices", choices},
+                       {"command", "dexrot verify --seed " + std::to_string(seed) + " --cases " + std::to_string(cases) +
+                                       " --only '" + claim.label() + "'"}};
+  return entry;
+}
+
+void write_json(const std::filesystem::path& path, const json& j) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path);
+  out << j.dump(2) << '\n';
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+}  // namespace
+
+int run_verify(const VerifyOptions& opts) {
+  std::vector<Row> rows;
+  const auto& claims = support::all_claims();
+  std::vector<const Claim*> selected;
+  for (const auto& c : claims)
+    if (opts.only.empty() || c.label().find(opts.only) != std::string::npos) selected.push_back(&c);
+  if (selected.empty()) {
+    std::cerr << "dexrot verify: no claim matches --only '" << opts.only << "'\n";
+    return 2;
+  }
+  if (!opts.corpus_dir.empty()) {  // regeneration rewrites the claim folders from scratch
+    for (const Claim* c : selected) std::filesystem::remove(std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + ".json"));
+  }
+  const bool tty = isatty(fileno(stderr));
+  for (std::size_t n = 0; n < selected.size(); ++n) {
+    const Claim& claim = *selected[n];
+    Row row{&claim, {}, "", "", "", 0};
+    auto start = std::chrono::steady_clock::now();
+    std::optional<std::pair<support::Choices, std::size_t>> first_failure;
+    for (std::size_t c = 0; c < opts.cases; ++c) {
+      support::PrngSource src(case_seed(opts.seed, claim, c));
+      try {
+        Outcome o = support::run_case(claim, src);
+        row.tally.add(o);
+        if (o.hypothesis && !o.holds && !first_failure) first_failure = {src.drawn(), c};
+      } catch (const std::exception& e) {
+        row.error = std::string("case ") + std::to_string(c) + ": " + e.what();
+        break;
+      }
+      if (opts.progress && tty && (c % 25 == 0 || c + 1 == opts.cases))
+        std::cerr << "\r[" << n + 1 << "/" << selected.size() << "] " << claim.label() << "  " << c + 1 << "/"
+                  << opts.cases << "   " << std::flush;
+    }
+    row.verdict = row.error.empty() ? row.tally.verdict(claim) : "error";
+    if (first_failure && !opts.corpus_dir.empty()) {
+      support::Choices minimal = support::shrink_choices(
+          first_failure->first, [&](const support::Choices& ch) { return fails_on(claim, ch); });
+      auto path = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".json");
+      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, first_failure->second));
+      row.counterexample = path.string();
+    }
+    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (opts.progress)
+      std::cerr << (tty ? "\r" : "") << "[" << n + 1 << "/" << selected.size() << "] " << claim.label() << ": "
+                << row.verdict << " (" << row.tally.hypothesis << "/" << row.tally.cases << " met the hypothesis, "
+                << fixed(row.seconds, 1) << " s)" << std::string(tty ? 10 : 0, ' ') << "\n";
+    rows.push_back(std::move(row));
+  }
+
+  // The table.
+  std::ostringstream md;
+  md << "| claim | reading | expected | cases | hypothesis met | result | sub-cases | counterexample |\n"
+     << "|---|---|---|---:|---:|---|---|---|\n";
+  json report = {{"seed", opts.seed}, {"cases", opts.cases}, {"claims", json::array()}};
+  int exit_code = 0;
+  for (const auto& r : rows) {
+    std::string tags;
+    for (const auto& [t, count] : r.tally.tags) tags += (tags.empty() ? "" : ", ") + t + ": " + std::to_string(count);
+    md << "| " << r.claim->id << " | " << r.claim->reading << " | " << support::expectation_name(r.claim->expected)
+       << " | " << r.tally.cases << " | " << r.tally.hypothesis << " | **" << r.verdict << "**"
+       << (r.tally.failures ? " (" + std::to_string(r.tally.failures) + " failing)" : "") << " | " << tags << " | "
+       << (r.counterexample.empty() ? (r.tally.failures ? "(not written)" : "-") : r.counterexample) << " |\n";
+    report["claims"].push_back({{"claim", r.claim->id},
+                                {"reading", r.claim->reading},
+                                {"statement", r.claim->statement},
+                                {"expected", support::expectation_name(r.claim->expected)},
+                                {"cases", r.tally.cases},
+                                {"hypothesis_met", r.tally.hypothesis},
+                                {"failures", r.tally.failures},
+                                {"result", r.verdict},
+                                {"subcases", r.tally.tags},
+                                {"counterexample", r.counterexample},
+                                {"error", r.error},
+                                {"seconds", r.seconds}});
+    if (r.verdict == "vacuous" || r.verdict == "error") exit_code = 1;
+  }
+  std::cout << md.str();
+  if (!opts.report_dir.empty()) {
+    std::filesystem::create_directories(opts.report_dir);
+    std::ofstream(std::filesystem::path(opts.report_dir) / "report.md")
+        << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n" << md.str();
+    std::ofstream(std::filesystem::path(opts.report_dir) / "report.json") << report.dump(2) << '\n';
+    std::cerr << "report written to " << opts.report_dir << "/report.md and report.json\n";
+  }
+  return exit_code;
+}
+
+}  // namespace dexrot::tool

@@ -1,0 +1,24 @@
+// verify.hpp - `dexrot verify`: every claim on N generated cases, a table, a
+// report, and (optionally) the minimal counterexample of each failing claim
+// written to the corpus.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace dexrot::tool {
+
+struct VerifyOptions {
+  std::size_t cases = 400;
+  std::uint64_t seed = 1;
+  std::string report_dir = "report";
+  std::string corpus_dir;  ///< empty: do not write counterexamples
+  std::string only;        ///< substring filter on claim labels
+  bool progress = true;
+};
+
+/// Returns the process exit code: 0 when every claim got a verdict (holding or
+/// failing; failures are results), 1 when a claim was vacuous or errored.
+int run_verify(const VerifyOptions& opts);
+
+}  // namespace dexrot::tool
