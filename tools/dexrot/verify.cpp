@@ -62,6 +62,26 @@ bool fails_on(const Claim& claim, const support::Choices& choices) {
   }
 }
 
+constexpr std::size_t kShrinkStarts = 8;
+
+/// The size of a case: the length of its oracle query, then its choices.
+std::pair<std::size_t, support::Choices> case_size(const Claim& claim, const support::Choices& choices) {
+  support::ReplaySource src(choices);
+  return {claim.generate(src).dump().size(), choices};
+}
+
+/// Shrinks each recorded failure and keeps the smallest (deterministic).
+std::pair<support::Choices, std::size_t> smallest_counterexample(
+    const Claim& claim, const std::vector<std::pair<support::Choices, std::size_t>>& failures) {
+  std::optional<std::pair<support::Choices, std::size_t>> best;
+  for (const auto& [choices, index] : failures) {
+    support::Choices shrunk =
+        support::shrink_choices(choices, [&](const support::Choices& ch) { return fails_on(claim, ch); });
+    if (!best || case_size(claim, shrunk) < case_size(claim, best->first)) best = {shrunk, index};
+  }
+  return *best;
+}
+
 std::string slug(const std::string& s) {
   std::string out;
   for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-') ? c : '_';
@@ -121,13 +141,14 @@ int run_verify(const VerifyOptions& opts) {
     const Claim& claim = *selected[n];
     Row row{&claim, {}, "", "", "", 0};
     auto start = std::chrono::steady_clock::now();
-    std::optional<std::pair<support::Choices, std::size_t>> first_failure;
+    // The first few failures; each is shrunk and the smallest result is kept.
+    std::vector<std::pair<support::Choices, std::size_t>> failures;
     for (std::size_t c = 0; c < opts.cases; ++c) {
       support::PrngSource src(case_seed(opts.seed, claim, c));
       try {
         Outcome o = support::run_case(claim, src);
         row.tally.add(o);
-        if (o.hypothesis && !o.holds && !first_failure) first_failure = {src.drawn(), c};
+        if (o.hypothesis && !o.holds && failures.size() < kShrinkStarts) failures.emplace_back(src.drawn(), c);
       } catch (const std::exception& e) {
         row.error = std::string("case ") + std::to_string(c) + ": " + e.what();
         break;
@@ -137,11 +158,10 @@ int run_verify(const VerifyOptions& opts) {
                   << opts.cases << "   " << std::flush;
     }
     row.verdict = row.error.empty() ? row.tally.verdict(claim) : "error";
-    if (first_failure && !opts.corpus_dir.empty()) {
-      support::Choices minimal = support::shrink_choices(
-          first_failure->first, [&](const support::Choices& ch) { return fails_on(claim, ch); });
+    if (!failures.empty() && !opts.corpus_dir.empty()) {
+      auto [minimal, index] = smallest_counterexample(claim, failures);
       auto path = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".json");
-      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, first_failure->second));
+      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index));
       row.counterexample = path.string();
     }
     row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: set up, build, verify every claim and print the table.
+# Extra arguments go to `dexrot verify` (e.g. --cases 5000, --seed 7).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release --target dexrot
+exec build/release/tools/dexrot verify "$@"
