@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       "Check every claim of SPEC 2 on generated cases; print the table (claim, cases, hypothesis met, result,\n"
       "counterexample) and write report.md / report.json. Failing claims are results, not errors: the exit code\n"
       "is nonzero only when a claim could not be decided (no case met its hypothesis) or a case errored.");
-  verify->add_option("-n,--cases", vo.cases, "cases per claim (default: $DEXROT_CASES or 400)");
+  verify->add_option("-n,--cases", vo.cases, "cases per claim (default: $DEXROT_CASES or 2000)");
   verify->add_option("-s,--seed", vo.seed, "base seed; the same seed gives the same cases and counterexamples");
   verify->add_option("--report", vo.report_dir, "directory for report.md and report.json ('' to skip)");
   verify->add_option("--write-corpus", vo.corpus_dir,

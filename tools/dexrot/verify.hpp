@@ -9,7 +9,7 @@
 namespace dexrot::tool {
 
 struct VerifyOptions {
-  std::size_t cases = 400;
+  std::size_t cases = 2000;
   std::uint64_t seed = 1;
   std::string report_dir = "report";
   std::string corpus_dir;  ///< empty: do not write counterexamples

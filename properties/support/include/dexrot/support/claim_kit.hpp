@@ -1,0 +1,44 @@
+// claim_kit.hpp - the pieces every group of claim checks shares: building
+// grip queries, reading them back into core objects, and making outcomes.
+// Claim groups live in one file each (claims_lemmas.cpp: lemmas 1-2,
+// corollaries 1.1/2.1 and force closure; claims_blocking.cpp: lemmas 3-5 and
+// the theorem; ...). claims.cpp concatenates them.
+#pragma once
+
+#include "dexrot/io/json_io.hpp"
+#include "dexrot/support/claims.hpp"
+#include "dexrot/support/generators.hpp"
+#include "dexrot/tracking.hpp"
+
+namespace dexrot::support {
+
+/// A grip query (op `op`) on a random polygon of either family: random edges,
+/// contacts P, Q on their closed edges, a rotation t, and k when `with_k`.
+json grip_query(Source& src, const std::string& op, bool with_k);
+
+/// A grip read back from a query, with its rotation and the pose there.
+struct GripAt {
+  Grip<Q> grip;
+  Q t;
+  Pose<Q> pose;
+};
+GripAt grip_at(const json& q, const char* t_field = "t");
+
+/// The query's tracking edge k, validated against the grip.
+std::size_t k_of(const json& q, const Grip<Q>& g);
+
+/// An outcome that met its hypothesis.
+Outcome met(bool holds, json witness);
+/// An outcome that did not meet its hypothesis (with the reason, for readers).
+Outcome not_met(std::string why);
+
+/// True iff 0 <= s <= 1.
+bool in_unit_interval(const Q& s);
+
+// The claim groups, each in its own file, in SPEC 2 order.
+std::vector<Claim> lemma_claims();
+std::vector<Claim> blocking_claims();
+std::vector<Claim> polygon_claims();
+std::vector<Claim> gait_claims();
+
+}  // namespace dexrot::support

@@ -1,0 +1,52 @@
+#include "dexrot/support/claim_kit.hpp"
+
+namespace dexrot::support {
+
+using io::to_json;
+
+json grip_query(Source& src, const std::string& op, bool with_k) {
+  std::vector<Pt> verts = gen_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  EdgeChoice e = gen_edges(src, poly);
+  Q sP = gen_unit_parameter(src), sQ = gen_unit_parameter(src);
+  json q = {{"op", op},
+            {"polygon", to_json(verts)},
+            {"i", e.i},
+            {"j", e.j},
+            {"P", to_json(poly.edge_point(e.i, sP))},
+            {"Q", to_json(poly.edge_point(e.j, sQ))},
+            {"t", to_json(gen_half_tangent(src))}};
+  if (with_k) q["k"] = e.k;
+  return q;
+}
+
+GripAt grip_at(const json& q, const char* t_field) {
+  Grip<Q> g = io::grip_from_query<Q>(q);
+  Q t = io::rational_field<Q>(q, t_field);
+  Pose<Q> pose = g.pose_at(t);
+  return {std::move(g), std::move(t), std::move(pose)};
+}
+
+std::size_t k_of(const json& q, const Grip<Q>& g) {
+  long long k = io::index_field(q, "k");
+  check_tracking_edge(g, k);
+  return static_cast<std::size_t>(k);
+}
+
+Outcome met(bool holds, json witness) {
+  Outcome o;
+  o.hypothesis = true;
+  o.holds = holds;
+  o.witness = std::move(witness);
+  return o;
+}
+
+Outcome not_met(std::string why) {
+  Outcome o;
+  o.witness = {{"hypothesis_not_met", std::move(why)}};
+  return o;
+}
+
+bool in_unit_interval(const Q& s) { return sign_of(s) >= 0 && sign_of(s - 1) <= 0; }
+
+}  // namespace dexrot::support
