@@ -167,7 +167,24 @@ class Surd {
       a_ = a_ + b_ * *root;
       b_ = 0;
       r_ = 0;
+      return;
     }
+    // Tidy (not a full canonical form): an integer radicand, sqrt(n/d) =
+    // sqrt(n d)/d, without the squares of small primes.
+    using boost::multiprecision::denominator;
+    using boost::multiprecision::numerator;
+    auto n = numerator(r_);
+    auto d = denominator(r_);
+    decltype(n) m = n * d;
+    FT scale = FT(1) / FT(d);
+    for (int p : {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47}) {
+      while (m % (p * p) == 0) {
+        m /= p * p;
+        scale *= p;
+      }
+    }
+    b_ = b_ * scale;
+    r_ = FT(m);
   }
 
   /// Writes x and y as elements of one field Q(sqrt r): x.b_ sqrt(x.r_) = bx
