@@ -12,17 +12,31 @@
 #include <rapidcheck.h>
 
 #include <iostream>
+#include <set>
 
 using namespace dexrot::support;
 
 namespace {
 
 /// What the suite established for each reading (proofs/MODEL.md explains).
+/// Every other reading holds.
 std::string found(const Claim& c) {
-  if (c.id == "L1.printed_u" && c.reading != "corrected") return "fails";
-  if (c.id == "C2.1.direction" && c.reading != "corrected") return "fails";
-  if (c.id == "grip.force_closure" && c.reading == "printed_three_finger_grip") return "fails";
-  return "holds";
+  static const std::set<std::string> fails = {
+      "L1.printed_u [printed_R]",
+      "L1.printed_u [ccw_R]",
+      "C2.1.direction [left_seen_from_G]",
+      "C2.1.direction [left_seen_from_edge]",
+      "grip.force_closure [printed_three_finger_grip]",
+      "L3.blocking [printed_literal]",
+      "L3.blocking [towards_target]",
+      "L3.blocking [towards_target_acute]",
+      "L3.blocking [first_blocked]",
+      "L4.reach [towards_Q]",
+      "T.n_bound [ccw_first_rule]",
+      "S2.3.containing_triangle [printed]",
+      "S2.3.containing_triangle [more_edges_more_triangles]",
+  };
+  return fails.count(c.label()) ? "fails" : "holds";
 }
 
 void report(const Claim& c, const Tally& t) {
@@ -35,6 +49,15 @@ void report(const Claim& c, const Tally& t) {
 }
 
 class ClaimTest : public testing::TestWithParam<const Claim*> {};
+
+}  // namespace
+
+namespace dexrot::support {
+// gtest prints the parameter of a failing test with this.
+void PrintTo(const Claim* c, std::ostream* os) { *os << c->label(); }
+}  // namespace dexrot::support
+
+namespace {
 
 TEST_P(ClaimTest, AsFound) {
   const Claim& claim = *GetParam();

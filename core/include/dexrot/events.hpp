@@ -391,6 +391,32 @@ TrackingEvent<FT> first_event(const Grip<FT>& grip, std::size_t k, Sense sense) 
   return ev;
 }
 
+/// The sense of motion that brings the grip to the Definition 1 blocked
+/// configuration with G at Q (target blocked_j: the inward normal at P points
+/// from P to Q, so Q's body point lies on the polygon's side of e_i) or with G
+/// at P (target blocked_i: the inward normal at Q points from Q to P). That
+/// configuration is reached at the rotation e^{i theta} = -z_i/|z_i| resp.
+/// z_j/|z_j| (z = (Q - P) conj(n), see blocked_candidate); its sense is the sign
+/// of sin theta. std::nullopt when theta is 0 (the start is that
+/// configuration) or pi (both senses reach it together).
+template <class FT>
+std::optional<Sense> sense_towards(const Grip<FT>& grip, EventKind target) {
+  const auto& poly = grip.polygon();
+  Vec2<FT> PQ = grip.Q() - grip.P();
+  int s = target == EventKind::blocked_j ? -sign_of(cross(poly.outward_normal(grip.i()), PQ))
+                                         : sign_of(cross(poly.outward_normal(grip.j()), PQ));
+  if (s == 0) return std::nullopt;
+  return s > 0 ? Sense::ccw : Sense::cw;
+}
+
+/// True iff the event is `kind`, or a tie that includes it.
+template <class FT>
+bool reaches(const TrackingEvent<FT>& ev, EventKind kind) {
+  for (const auto& c : ev.events)
+    if (c.kind == kind) return true;
+  return false;
+}
+
 /// The exact pose at parameter t (Lemma 1 with the rotation of half-angle
 /// tangent t), coordinates in Q(sqrt r) for t in Q(sqrt r).
 template <class FT>

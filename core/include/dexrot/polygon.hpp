@@ -6,6 +6,7 @@
 
 #include "dexrot/angle.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -61,11 +62,10 @@ class ConvexPolygon {
   void validate() const {
     const std::size_t n = v_.size();
     if (n < 3) throw InputError(ErrorCode::degenerate, "a polygon needs at least 3 vertices, got " + std::to_string(n));
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = a + 1; b < n; ++b)
-        if (v_[a] == v_[b])
-          throw InputError(ErrorCode::degenerate,
-                           "vertices " + std::to_string(a) + " and " + std::to_string(b) + " coincide");
+    for (std::size_t a = 0; a < n; ++a)  // consecutive repeats: O(n)
+      if (vertex(a) == vertex(a + 1))
+        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(a) + " and " +
+                                                    std::to_string((a + 1) % n) + " coincide");
     int left = 0, right = 0;
     for (std::size_t a = 0; a < n; ++a) {
       int o = orientation(vertex(a), vertex(a + 1), vertex(a + 2));
@@ -75,8 +75,10 @@ class ConvexPolygon {
                                                     std::to_string((a + 2) % n) + " are collinear");
       (o > 0 ? left : right) += 1;
     }
-    if (left != 0 && right != 0)
+    if (left != 0 && right != 0) {
+      check_distinct();
       throw InputError(ErrorCode::not_convex, "the polygon turns both left and right: it is not convex");
+    }
     // All turns agree; the edge directions must also wind exactly once, else
     // the outline is a star (self-intersecting).
     std::size_t wraps = 0;
@@ -84,11 +86,27 @@ class ConvexPolygon {
       int c = compare_arg(direction(a), direction(a + 1));
       if ((left > 0 && c > 0) || (right > 0 && c < 0)) ++wraps;
     }
+    if (wraps != 1) check_distinct();
     if (wraps != 1)
       throw InputError(ErrorCode::not_convex, "the outline winds " + std::to_string(wraps) +
                                                   " times: it is self-intersecting, not convex");
     if (right > 0)
       throw InputError(ErrorCode::not_ccw, "the polygon is convex but clockwise; list its vertices counterclockwise");
+  }
+
+  /// A repeated (non-consecutive) vertex is reported as degenerate. Only
+  /// outlines that already failed the convexity tests can have one (a strictly
+  /// convex outline winding once has distinct vertices), so the O(n log n)
+  /// sort runs only on rejected input.
+  void check_distinct() const {
+    std::vector<std::size_t> order(v_.size());
+    for (std::size_t a = 0; a < order.size(); ++a) order[a] = a;
+    auto less = [&](std::size_t a, std::size_t b) { return v_[a].x < v_[b].x || (v_[a].x == v_[b].x && v_[a].y < v_[b].y); };
+    std::sort(order.begin(), order.end(), less);
+    for (std::size_t a = 0; a + 1 < order.size(); ++a)
+      if (v_[order[a]] == v_[order[a + 1]])
+        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(std::min(order[a], order[a + 1])) + " and " +
+                                                    std::to_string(std::max(order[a], order[a + 1])) + " coincide");
   }
 
   std::vector<Point2<FT>> v_;

@@ -1,8 +1,497 @@
-// claims_blocking.cpp - lemmas 3-5, the theorem's bound and step angle (SPEC 2).
+// claims_blocking.cpp - Definitions 1-2, lemmas 3-5, the theorem's bound and
+// the step angle (SPEC 2). The blocked starting configurations of L5 and
+// T.step_angle are built directly from the regions (random grips would almost
+// never be blocked); L4 starts are built by rotating a blocked configuration
+// back along its own motion, so every start has |PQ| in Delta_{r1,r2}.
 #include "dexrot/support/claim_kit.hpp"
+
+#include "dexrot/decide.hpp"
+#include "dexrot/events.hpp"
 
 namespace dexrot::support {
 
-std::vector<Claim> blocking_claims() { return {}; }
+using io::to_json;
+
+namespace {
+
+// ---------------------------------------------------------------- helpers
+
+json sense_json(Sense s) { return s == Sense::ccw ? "ccw" : "cw"; }
+
+Sense sense_field(const json& q) {
+  const json& s = io::require_field(q, "sense");
+  if (s == "ccw") return Sense::ccw;
+  if (s == "cw") return Sense::cw;
+  io::throw_parse("sense", "expected \"ccw\" or \"cw\"");
+}
+
+/// The event as the oracle's `reach` op reports it.
+json event_json(const TrackingEvent<Q>& ev) {
+  json j = {{"event", std::string(event_name(ev.kind))}};
+  if (ev.kind == EventKind::leaves) j["contact"] = std::string(contact_name(ev.contact));
+  if (ev.rotation) j["rotation"] = to_json(*ev.rotation);
+  return j;
+}
+
+/// An edge triple with candidate blocking regions, scanning all triples from
+/// a random offset; std::nullopt when the polygon has none.
+std::optional<EdgeTriple> gen_region_triple(Source& src, const ConvexPolygon<Q>& poly, bool grip_ij = false) {
+  const std::size_t n = poly.size(), total = n * n * n;
+  const std::size_t offset = src.pick(total);
+  for (std::size_t a = 0; a < total; ++a) {
+    std::size_t code = (offset + a) % total;
+    EdgeTriple t{code / (n * n), (code / n) % n, code % n};
+    if (t.i == t.j || t.j == t.k || t.i == t.k) continue;
+    if (grip_ij && poly.edges_parallel(t.i, t.j)) continue;  // the fingers on e_i, e_j need a grip centre
+    if (blocking_regions(poly, (long long)t.i, (long long)t.j, (long long)t.k)) return t;
+  }
+  return std::nullopt;
+}
+
+/// A point of r2 at fraction lambda of [lo, hi].
+Pt region_point(const ConvexPolygon<Q>& poly, const BlockingRegions<Q>& r, const Q& lambda) {
+  return poly.edge_point(r.j, r.r2.lo + (r.r2.hi - r.r2.lo) * lambda);
+}
+
+/// Runs the motion; InputError from an invalid start (a contact off its edge,
+/// P == Q) means the instance does not meet the hypothesis.
+std::optional<TrackingEvent<Q>> event_of(const json& q, std::string* why) {
+  try {
+    Grip<Q> g = io::grip_from_query<Q>(q);
+    return first_event(g, k_of(q, g), sense_field(q));
+  } catch (const InputError& e) {
+    if (e.code() != ErrorCode::not_on_edge && e.code() != ErrorCode::degenerate &&
+        e.code() != ErrorCode::parallel_edges)
+      throw;
+    *why = e.what();
+    return std::nullopt;
+  }
+}
+
+json reach_query(const std::vector<Pt>& verts, const EdgeTriple& t, const Pt& P, const Pt& Q, Sense sense) {
+  return {{"op", "reach"}, {"polygon", to_json(verts)}, {"i", t.i}, {"j", t.j}, {"k", t.k},
+          {"P", to_json(P)},  {"Q", to_json(Q)},         {"sense", sense_json(sense)}};
+}
+
+std::vector<Pt> vertices_of(const ConvexPolygon<Q>& poly) { return poly.vertices(); }
+
+// ------------------------------------------------------------ D1, D2
+
+json regions_query(Source& src) {
+  std::vector<Pt> verts = gen_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  EdgeTriple t;
+  if (auto found = gen_region_triple(src, poly)) {
+    t = *found;
+  } else {
+    EdgeChoice e = gen_edges(src, poly);
+    t = {e.i, e.j, e.k};
+  }
+  return {{"op", "regions"}, {"polygon", to_json(verts)}, {"i", t.i}, {"j", t.j}, {"k", t.k}};
+}
+
+struct RegionsAt {
+  ConvexPolygon<Q> poly;
+  EdgeTriple t;
+  std::optional<BlockingRegions<Q>> r;
+};
+
+RegionsAt regions_at(const json& q) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
+  auto r = blocking_regions(poly, i, j, k);
+  return {poly, {std::size_t(i), std::size_t(j), std::size_t(k)}, r};
+}
+
+/// The foot parameters of body point V on e_i and e_k (computed with the
+/// generic foot construction, not regions.hpp's affine formulas).
+std::pair<Q, Q> foot_parameters(const ConvexPolygon<Q>& poly, const EdgeTriple& t, const Pt& V) {
+  return {poly.edge_parameter(t.i, foot(V, poly.edge_line(t.i))), poly.edge_parameter(t.k, foot(V, poly.edge_line(t.k)))};
+}
+
+bool in_r2(const ConvexPolygon<Q>& poly, const EdgeTriple& t, const Q& s) {
+  auto [a, b] = foot_parameters(poly, t, poly.edge_point(t.j, s));
+  return in_unit_interval(s) && in_unit_interval(a) && in_unit_interval(b);
+}
+
+// D1.regions: U1V1, U2V2 perpendicular to e_i, V1W1, V2W2 perpendicular to
+// e_k, every point on its edge, and maximal: at each end of r2 that is not an
+// end of e_j some foot parameter is exactly 0 or 1 and leaves [0, 1] just
+// beyond (affine, so then every point beyond fails).
+Outcome check_regions(const json& q) {
+  RegionsAt ra = regions_at(q);
+  if (!ra.r) {
+    // Not existing must mean: r2 has no two points (test the ends and middle of e_j).
+    Outcome o = not_met("no candidate blocking regions for this triple");
+    o.tags.push_back("none");
+    return o;
+  }
+  const auto& r = *ra.r;
+  const auto& poly = ra.poly;
+  Vec2<Q> di = poly.direction(r.i), dk = poly.direction(r.k);
+  bool perp = sign_of(dot(r.V1 - r.U1, di)) == 0 && sign_of(dot(r.V2 - r.U2, di)) == 0 &&
+              sign_of(dot(r.W1 - r.V1, dk)) == 0 && sign_of(dot(r.W2 - r.V2, dk)) == 0;
+  bool on_edges = poly.on_edge(r.i, r.U1) && poly.on_edge(r.i, r.U2) && poly.on_edge(r.j, r.V1) &&
+                  poly.on_edge(r.j, r.V2) && poly.on_edge(r.k, r.W1) && poly.on_edge(r.k, r.W2);
+  bool v1_nearer = squared_length(r.V1 - poly.vertex(r.j)) < squared_length(r.V2 - poly.vertex(r.j));
+  auto maximal_end = [&](const Q& s, int outward) {
+    if ((outward < 0 && sign_of(s) == 0) || (outward > 0 && s == 1)) return true;  // the end of e_j itself
+    Q eps = (r.r2.hi - r.r2.lo) / 1024;
+    Q beyond = s + (outward > 0 ? eps : Q(-eps));
+    if (outward < 0 && beyond < 0) beyond = Q(0);
+    if (outward > 0 && beyond > 1) beyond = Q(1);
+    auto [a, b] = foot_parameters(poly, ra.t, poly.edge_point(r.j, s));
+    bool tight = sign_of(a) == 0 || a == 1 || sign_of(b) == 0 || b == 1;
+    return tight && !in_r2(poly, ra.t, beyond);
+  };
+  bool maximal = maximal_end(r.r2.lo, -1) && maximal_end(r.r2.hi, +1);
+  Outcome o = met(perp && on_edges && v1_nearer && maximal,
+                  {{"r2", {to_json(r.r2.lo), to_json(r.r2.hi)}}, {"perpendicular", perp}, {"on_edges", on_edges},
+                   {"V1_nearer_vj", v1_nearer}, {"maximal", maximal},
+                   {"oracle", {{"exists", true}, {"r2", {to_json(r.V1), to_json(r.V2)}}}}});
+  o.tags.push_back(sign_of(r.r2.lo) > 0 || r.r2.hi < 1 ? "clipped" : "whole edge");
+  return o;
+}
+
+// D2.distances: the distance ranges are exactly {dist(V, e_i) : V in r2} and
+// {dist(V, e_k) : V in r2}: the endpoint values are attained at V1, V2, and the
+// squared distance of an interior point of r2 lies between them.
+Outcome check_distances(const json& q) {
+  RegionsAt ra = regions_at(q);
+  if (!ra.r) return not_met("no candidate blocking regions for this triple");
+  const auto& r = *ra.r;
+  const auto& poly = ra.poly;
+  auto d2 = [&](std::size_t e, const Pt& V) { return squared_distance(V, poly.edge_line(e)); };
+  bool ends = r.delta12[0] == d2(r.i, r.V1) && r.delta12[1] == d2(r.i, r.V2) && r.delta23[0] == d2(r.k, r.V1) &&
+              r.delta23[1] == d2(r.k, r.V2);
+  bool inside = true;
+  for (int m = 1; m < 8; ++m) {
+    Pt V = region_point(poly, r, Q(m, 8));
+    inside = inside && in_distance_range(r.delta12, d2(r.i, V)) && in_distance_range(r.delta23, d2(r.k, V));
+  }
+  return met(ends && inside, {{"delta12", to_json(r.delta12)}, {"delta23", to_json(r.delta23)},
+                              {"oracle", {{"delta12", to_json(r.delta12)}, {"delta23", to_json(r.delta23)}}}});
+}
+
+// ------------------------------------------------------------------- L3
+
+// Lemma 3 reads: the triangle "reaches a configuration in which it is blocked".
+// What "the sense that brings G to P" means is the crux, so there are readings:
+//  printed_literal  clockwise with |PQ| < h_B, or counterclockwise with
+//                   |PQ| < h_C: some blocked configuration comes first;
+//  towards_target   the sense that reaches the Definition 1 configuration with
+//                   G at the target (P: |PQ| < h_B; Q: |PQ| < h_C): G reaches it
+//                   before anything else happens;
+//  first_blocked    as towards_target, but only where that configuration is
+//                   also the first blocked configuration of the motion (G does
+//                   not pass the other finger first): then no contact leaves
+//                   before it;
+//  towards_target_acute, first_blocked_acute  the same on triangles with three
+//                   acute angles.
+enum class L3Reading { printed_literal, towards_target, towards_target_acute, first_blocked, first_blocked_acute };
+
+/// Triangle ABC (e0 = AB, e1 = BC, e2 = CA) with angle A acute; P strictly
+/// inside AB, Q strictly inside CA, tracking on BC. The sense is random for
+/// the literal reading, else the one that brings G to the target (P or Q).
+json l3_query(Source& src, L3Reading reading) {
+  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute;
+  std::vector<Pt> tri = gen_triangle(src, AngleKind::acute, acute ? AngleKind::acute : AngleKind::any,
+                                     acute ? AngleKind::acute : AngleKind::any);
+  ConvexPolygon<Q> poly(tri);
+  Pt P = poly.edge_point(0, gen_open_unit_parameter(src)), Qp = poly.edge_point(2, gen_open_unit_parameter(src));
+  bool to_P = src.coin();
+  Sense sense = src.coin() ? Sense::ccw : Sense::cw;
+  if (reading != L3Reading::printed_literal) {
+    Grip<Q> g(poly, 0, 2, P, Qp);
+    if (auto s = sense_towards(g, to_P ? EventKind::blocked_i : EventKind::blocked_j)) sense = *s;
+  }
+  json q = reach_query(tri, {0, 2, 1}, P, Qp, sense);
+  if (reading != L3Reading::printed_literal) q["target"] = to_P ? "P" : "Q";
+  return q;
+}
+
+/// The first blocked candidate of the motion, leaves ignored.
+EventKind first_blocked_kind(const Grip<Q>& g, std::size_t k, Sense sense) {
+  for (const auto& c : all_candidate_events(g, k, sense))
+    if (c.kind != EventKind::leaves) return c.kind;
+  return EventKind::leaves;  // unreachable: both blocked events are always candidates
+}
+
+Outcome check_l3(const json& q, L3Reading reading) {
+  Grip<Q> g = io::grip_from_query<Q>(q);
+  const auto& poly = g.polygon();
+  if (poly.size() != 3 || g.i() != 0 || g.j() != 2 || io::index_field(q, "k") != 1)
+    return not_met("Lemma 3 is about a triangle with P on AB (e0), Q on CA (e2), tracking on BC (e1)");
+  const Pt &A = poly.vertex(0), &B = poly.vertex(1), &C = poly.vertex(2);
+  AngleKind kA = angle_kind(C, A, B), kB = angle_kind(A, B, C), kC = angle_kind(B, C, A);
+  if (kA != AngleKind::acute) return not_met("angle A is not acute");
+  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute;
+  if (acute && (kB != AngleKind::acute || kC != AngleKind::acute))
+    return not_met("the triangle is not acute");
+  Q sP = poly.edge_parameter(0, g.P()), sQ = poly.edge_parameter(2, g.Q());
+  if (!(sign_of(sP) > 0 && sP < 1 && sign_of(sQ) > 0 && sQ < 1)) return not_met("P or Q not strictly inside its edge");
+  Q sM = tracking_state(g, 1, g.pose_at(Q(0))).s_M;
+  if (!(sign_of(sM) > 0 && sM < 1)) return not_met("the tracking finger is not strictly inside BC");
+  Q PQ2 = squared_length(g.Q() - g.P());
+  Q hB2 = squared_distance(B, poly.edge_line(2)), hC2 = squared_distance(C, poly.edge_line(0));
+  Sense sense = sense_field(q);
+  json base = {{"PQ2", to_json(PQ2)}, {"hB2", to_json(hB2)}, {"hC2", to_json(hC2)}, {"sM0", to_json(sM)},
+               {"angles", {angle_kind_name(kA), angle_kind_name(kB), angle_kind_name(kC)}}};
+  std::vector<std::string> tags = {std::string("B ") + angle_kind_name(kB), std::string("C ") + angle_kind_name(kC)};
+  EventKind want = EventKind::blocked_i;
+  bool any_blocked = reading == L3Reading::printed_literal;
+  if (any_blocked) {
+    if (!(sense == Sense::cw ? PQ2 < hB2 : PQ2 < hC2)) return not_met("height condition of the sense not met");
+  } else {
+    bool to_P = io::require_field(q, "target") == "P";
+    want = to_P ? EventKind::blocked_i : EventKind::blocked_j;
+    if (sense_towards(g, want) != sense) return not_met("the sense does not bring G to the target");
+    if (!(to_P ? PQ2 < hB2 : PQ2 < hC2)) return not_met("|PQ| is not below the target's height");
+    bool first = reading == L3Reading::first_blocked || reading == L3Reading::first_blocked_acute;
+    if (first && first_blocked_kind(g, 1, sense) != want)
+      return not_met("G passes the other finger before the target");
+    tags.push_back(to_P ? "target P" : "target Q");
+  }
+  TrackingEvent<Q> ev = first_event(g, 1, sense);
+  bool holds = any_blocked ? (reaches(ev, EventKind::blocked_i) || reaches(ev, EventKind::blocked_j)) : reaches(ev, want);
+  base["oracle"] = event_json(ev);
+  Outcome o = met(holds, base);
+  o.tags = tags;
+  return o;
+}
+
+// ------------------------------------------------------------------- L4
+
+/// A start with |PQ| in Delta_{r1,r2}: the Definition 1 configuration of a
+/// region triple (Q = V in r2, P = its foot U on e_i), moved by a rational
+/// rotation t0 along its own two-finger motion and taken as the new reference
+/// pose (the polygon is given in the plane frame of that pose).
+json l4_query(Source& src) {
+  std::vector<Pt> verts = gen_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  auto t = gen_region_triple(src, poly, true);
+  if (!t) return reach_query(verts, {0, 1, 2}, poly.vertex(0), poly.vertex(2), Sense::ccw);  // hypothesis not met
+  BlockingRegions<Q> r = *blocking_regions(poly, (long long)t->i, (long long)t->j, (long long)t->k);
+  Pt V = region_point(poly, r, gen_unit_parameter(src));
+  Pt U = foot(V, poly.edge_line(t->i));
+  Q t0 = gen_nonzero_half_tangent(src, 4, 8);
+  Grip<Q> blocked(poly, (long long)t->i, (long long)t->j, U, V);
+  Pose<Q> pose = blocked.pose_at(t0);
+  std::vector<Pt> moved;
+  for (const auto& v : verts) moved.push_back(pose.to_plane(v));
+  json q = reach_query(moved, *t, U, V, Sense::ccw);
+  ConvexPolygon<Q> mpoly(moved);
+  if (mpoly.on_edge(t->i, U) && mpoly.on_edge(t->j, V)) {
+    Grip<Q> g(mpoly, (long long)t->i, (long long)t->j, U, V);
+    if (auto s = sense_towards(g, EventKind::blocked_j)) q["sense"] = sense_json(*s);
+  }
+  q["construction"] = {{"t0", to_json(t0)}, {"V_body", to_json(V)}};
+  return q;
+}
+
+Outcome check_l4(const json& q) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
+  auto r = blocking_regions(poly, i, j, k);
+  if (!r) return not_met("no candidate blocking regions for (i, j, k)");
+  Pt P = io::point_field<Q>(q, "P"), Qp = io::point_field<Q>(q, "Q");
+  Q d2 = squared_length(Qp - P);
+  if (!in_distance_range(r->delta12, d2)) return not_met("|PQ| is not a candidate blocking distance");
+  std::string why;
+  auto ev = event_of(q, &why);
+  if (!ev) return not_met(why);
+  Grip<Q> g = io::grip_from_query<Q>(q);
+  if (sense_towards(g, EventKind::blocked_j) != sense_field(q)) return not_met("the sense does not bring G to Q");
+  Outcome o = met(reaches(*ev, EventKind::blocked_j), {{"PQ2", to_json(d2)}, {"delta12", to_json(r->delta12)},
+                                                       {"oracle", event_json(*ev)}});
+  o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
+  o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  return o;
+}
+
+// ------------------------------------------------------------- L5, T.step_angle
+
+/// The blocked configuration of a linked pair (i, j, k) -> (j, k, l): V in
+/// r2(i, j, k), W its foot on e_k. The query grips V (on e_j) and W (on e_k)
+/// and tracks on e_l, in the sense that brings G to W.
+json l5_query(Source& src) {
+  std::vector<Pt> verts = gen_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  RegionGraph<Q> graph(poly);
+  std::vector<std::pair<EdgeTriple, EdgeTriple>> links;
+  for (const auto& [t, r] : graph.nodes())
+    for (const auto& s : graph.successors(t))
+      if (!poly.edges_parallel(s.i, s.j)) links.emplace_back(t, s);  // the next grip needs a grip centre
+  if (links.empty()) return reach_query(verts, {0, 1, 2}, poly.vertex(0), poly.vertex(2), Sense::ccw);
+  auto [from, to] = links[src.pick(links.size())];
+  const BlockingRegions<Q>& r = *graph.regions(from);
+  Pt V = region_point(poly, r, gen_unit_parameter(src));
+  Pt W = foot(V, poly.edge_line(from.k));
+  json q = reach_query(verts, to, V, W, Sense::ccw);
+  if (V != W && !poly.edges_parallel(to.i, to.j)) {
+    Grip<Q> g(poly, (long long)to.i, (long long)to.j, V, W);
+    if (auto s = sense_towards(g, EventKind::blocked_j)) q["sense"] = sense_json(*s);
+  }
+  q["from"] = {from.i, from.j, from.k};
+  return q;
+}
+
+struct ChainStart {
+  std::optional<TrackingEvent<Q>> ev;
+  Grip<Q> grip;
+  std::size_t l;
+};
+
+/// Validates L5's hypothesis on a query: `from` = (i, j, k) has regions, the
+/// grip is (j, k) with V on e_j, W = foot of V on e_k, V's foot on e_i on e_i
+/// (the blocked configuration), |VW| in Delta_Omega, the sense towards W.
+std::optional<ChainStart> chain_start(const json& q, std::string* why) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  if (!io::has_field(q, "from")) return (*why = "the polygon has no pair of linked triples", std::nullopt);
+  const json& f = io::require_field(q, "from");
+  if (!f.is_array() || f.size() != 3) io::throw_parse("from", "expected the triple [i, j, k]");
+  long long fi = io::index_from_json(f[0], "from[0]"), fj = io::index_from_json(f[1], "from[1]"),
+            fk = io::index_from_json(f[2], "from[2]");
+  long long j = io::index_field(q, "i"), k = io::index_field(q, "j"), l = io::index_field(q, "k");
+  if (fj != j || fk != k) throw InputError(ErrorCode::bad_index, "the grip's edges must be from[1], from[2]");
+  auto r = blocking_regions(poly, fi, fj, fk);
+  auto r_next = blocking_regions(poly, j, k, l);
+  if (!r || !r_next) return (*why = "regions missing for one of the triples", std::nullopt);
+  Pt V = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
+  Pt U = foot(V, poly.edge_line(std::size_t(fi)));
+  if (!poly.on_edge(std::size_t(fj), V) || !poly.on_edge(std::size_t(fi), U) || W != foot(V, poly.edge_line(std::size_t(fk))) ||
+      !poly.on_edge(std::size_t(fk), W))
+    return (*why = "not the blocked configuration of from", std::nullopt);
+  auto omega = lemma5_overlap(*r, *r_next);
+  if (!omega || !in_distance_range(*omega, squared_length(W - V)))
+    return (*why = "|VW| is not in Delta_Omega", std::nullopt);
+  auto ev = event_of(q, why);
+  if (!ev) return std::nullopt;
+  Grip<Q> g = io::grip_from_query<Q>(q);
+  if (sense_towards(g, EventKind::blocked_j) != sense_field(q))
+    return (*why = "the sense does not bring G to the finger on e_k", std::nullopt);
+  return ChainStart{ev, g, std::size_t(l)};
+}
+
+Outcome check_l5(const json& q) {
+  std::string why;
+  auto cs = chain_start(q, &why);
+  if (!cs) return not_met(why);
+  Outcome o = met(reaches(*cs->ev, EventKind::blocked_j), {{"oracle", event_json(*cs->ev)}});
+  o.tags.push_back(std::string("first event ") + std::string(event_name(cs->ev->kind)));
+  o.tags.push_back(cs->grip.polygon().size() == 3 ? "triangle" : "polygon");
+  return o;
+}
+
+/// The angle at X = line e_a x line e_b of the sector that holds the polygon,
+/// as a direction z with arg z in (0, pi).
+Vec2<Q> sector_angle(const ConvexPolygon<Q>& poly, std::size_t a, std::size_t b) {
+  Pt X = intersect(poly.edge_line(a), poly.edge_line(b));
+  auto mid = [&](std::size_t e) { return (poly.vertex(e) + poly.vertex(e + 1)) / Q(2); };
+  Vec2<Q> ra = mid(a) - X, rb = mid(b) - X;
+  if (sign_of(cross(ra, rb)) < 0) std::swap(ra, rb);
+  return {dot(ra, rb), cross(ra, rb)};  // rb * conj(ra)
+}
+
+Outcome check_step_angle(const json& q) {
+  std::string why;
+  auto cs = chain_start(q, &why);
+  if (!cs) return not_met(why);
+  if (cs->ev->kind != EventKind::blocked_j) return not_met("the step does not end blocked");
+  AngleValue<Q> turned = *cs->ev->angle;
+  if (cs->ev->sense == Sense::cw) turned = -turned;
+  AngleValue<Q> sector = AngleValue<Q>::from_direction(sector_angle(cs->grip.polygon(), cs->grip.i(), cs->grip.j()));
+  Outcome o = met(turned == sector, {{"rotation", to_json(*cs->ev->rotation)},
+                                     {"sector", to_json(sector.z)},
+                                     {"oracle", event_json(*cs->ev)}});
+  o.tags.push_back(cs->grip.polygon().size() == 3 ? "triangle" : "polygon");
+  return o;
+}
+
+// ------------------------------------------------------------------ T.n_bound
+
+json decide_query(Source& src) { return {{"op", "decide"}, {"polygon", to_json(gen_polygon(src))}}; }
+
+/// T.n_bound over every start triple whose choice-rule walk repeats: the walk
+/// repeats within n iterations (`iterations`), or, weaker, the cycle it enters
+/// has at most n triples (`cycle_length`).
+enum class BoundReading { iterations, cycle_length };
+
+Outcome check_n_bound(const json& q, BoundReading reading) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  RegionGraph<Q> graph(poly);
+  std::size_t worst = 0, repeated = 0;
+  json worst_chain = json::array();
+  for (const auto& [t, r] : graph.nodes()) {
+    auto w = graph.walk(t);
+    if (!w.repeated) continue;
+    ++repeated;
+    std::size_t first = std::find(w.chain.begin(), w.chain.end(), w.chain.back()) - w.chain.begin();
+    std::size_t measure = reading == BoundReading::iterations ? w.iterations : w.chain.size() - 1 - first;
+    if (measure > worst) {
+      worst = measure;
+      worst_chain = json::array();
+      for (const auto& x : w.chain) worst_chain.push_back({x.i, x.j, x.k});
+    }
+  }
+  if (repeated == 0) return not_met("no start triple's iteration reaches a repetition");
+  Outcome o = met(worst <= poly.size(), {{"n", poly.size()}, {"worst", worst}, {"worst_chain", worst_chain},
+                                         {"oracle", {{"robust", true}}}});
+  o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  return o;
+}
+
+}  // namespace
+
+std::vector<Claim> blocking_claims() {
+  using E = Expectation;
+  std::vector<Claim> c;
+  c.push_back({"D1.regions", "definition1",
+               "r1, r2, r3 satisfy Definition 1's perpendicularity, lie on their edges, and r2 is maximal", "regions",
+               E::holds, regions_query, check_regions, {"clipped"}});
+  c.push_back({"D2.distances", "definition2",
+               "Delta_{r1,r2}, Delta_{r2,r3} are the closed ranges of dist(V, e_i), dist(V, e_k) over r2", "regions",
+               E::holds, regions_query, check_distances});
+  c.push_back({"L3.blocking", "printed_literal",
+               "A acute, P, Q, tracking strictly inside: clockwise with |PQ| < h_B, or counterclockwise with |PQ| < h_C, "
+               "reaches a blocked configuration before a contact leaves",
+               "reach", E::fails, [](Source& s) { return l3_query(s, L3Reading::printed_literal); },
+               [](const json& q) { return check_l3(q, L3Reading::printed_literal); }});
+  c.push_back({"L3.blocking", "towards_target",
+               "A acute, P, Q, tracking strictly inside, moving in the sense that brings G to P (Q): |PQ| < h_B (h_C) "
+               "implies G reaches P (Q) before a contact leaves",
+               "reach", E::fails, [](Source& s) { return l3_query(s, L3Reading::towards_target); },
+               [](const json& q) { return check_l3(q, L3Reading::towards_target); }, {"target P", "target Q"}});
+  c.push_back({"L3.blocking", "towards_target_acute", "towards_target, for triangles with three acute angles",
+               "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::towards_target_acute); },
+               [](const json& q) { return check_l3(q, L3Reading::towards_target_acute); }, {"target P", "target Q"}});
+  c.push_back({"L3.blocking", "first_blocked",
+               "as towards_target, where the target configuration is the first blocked configuration of the motion: "
+               "no contact leaves before it",
+               "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::first_blocked); },
+               [](const json& q) { return check_l3(q, L3Reading::first_blocked); }, {"target P", "target Q"}});
+  c.push_back({"L3.blocking", "first_blocked_acute", "first_blocked, for triangles with three acute angles", "reach",
+               E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::first_blocked_acute); },
+               [](const json& q) { return check_l3(q, L3Reading::first_blocked_acute); }, {"target P", "target Q"}});
+  c.push_back({"L4.reach", "towards_Q",
+               "|PQ| in Delta_{r1,r2}, contacts on their edges, moving in the sense that brings G to Q: G reaches Q "
+               "before a contact leaves",
+               "reach", E::to_find_out, l4_query, check_l4});
+  c.push_back({"L5.chain", "towards_next",
+               "from the blocked configuration of (i,j,k) with |VW| in Delta_Omega, fixing V, W and tracking on e_l "
+               "reaches the blocked configuration of (j,k,l)",
+               "reach", E::to_find_out, l5_query, check_l5});
+  c.push_back({"T.step_angle", "sector_angle",
+               "a step from blocked to blocked turns the body by the angle at X of the sector holding the polygon",
+               "reach", E::holds, l5_query, check_step_angle});
+  c.push_back({"T.n_bound", "ccw_first_rule",
+               "iterating Lemma 5 (choice: first qualifying l counterclockwise after k) repeats a triple within n "
+               "iterations",
+               "decide", E::to_find_out, decide_query, [](const json& q) { return check_n_bound(q, BoundReading::iterations); }});
+  c.push_back({"T.n_bound", "cycle_length",
+               "the cycle that the choice-rule iteration enters has at most n triples", "decide", E::to_find_out,
+               decide_query, [](const json& q) { return check_n_bound(q, BoundReading::cycle_length); }});
+  return c;
+}
 
 }  // namespace dexrot::support

@@ -35,7 +35,7 @@ json pusher_query(Source& src) {
   Q sC = gen_unit_parameter(src);
   if (src.one_in(3)) {
     Grip<Q> g = io::grip_from_query<Q>(q);
-    auto st = tracking_state(g, q["k"].get<std::size_t>(), g.pose_at(io::rational_field<Q>(q, "t")));
+    auto st = tracking_state(g, static_cast<std::size_t>(io::index_field(q, "k")), g.pose_at(io::rational_field<Q>(q, "t")));
     if (in_unit_interval(st.s_M)) sC = st.s_M;
   }
   q["sC"] = to_json(sC);

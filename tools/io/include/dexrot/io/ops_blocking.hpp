@@ -1,0 +1,29 @@
+// ops_blocking.hpp - the oracle ops of blocking (SPEC 3, 4): regions, reach,
+// decide. Field reference: tools/io/ORACLE.md.
+//
+// regions  in: polygon, i, j, k.  out: exists; when it exists r1: [U1, U2],
+//          r2: [V1, V2] (V1 the end nearer v_j), r3: [W1, W2], r2_params,
+//          delta12: [|U1V1|^2, |U2V2|^2], delta23: [|V1W1|^2, |V2W2|^2].
+// reach    in: polygon, i, j, k, P, Q, sense ("ccw" | "cw").  out: event
+//          (blocked_j | blocked_i | leaves | tie), contact (P | Q | R, leaves),
+//          end (0 | 1, leaves), rotation [re, im] (when a blocked event ends
+//          the motion; arg = the rotation angle), angle {z, turns} when the
+//          angle has a rational direction, t {a, b, r} (tan(theta/2) = a + b sqrt r,
+//          or "inf"/"-inf"), events (the tied events), at_start, start_blocked_j,
+//          start_blocked_i, towards_Q / towards_P (the sense that brings G there).
+// decide   in: polygon.  out: robust (Lemma 5's link graph has a cycle), cycle
+//          (the certificate, a list of edge triples), triples (how many have
+//          regions), walk (the choice-rule iteration from the first robust
+//          start: chain, repeated, iterations), max_iterations over all starts
+//          whose walk repeats, n.
+#pragma once
+
+#include "dexrot/io/oracle.hpp"
+
+namespace dexrot::io {
+
+Handler regions_handler();
+Handler reach_handler();
+Handler decide_handler();
+
+}  // namespace dexrot::io

@@ -1,0 +1,125 @@
+// ops_blocking.cpp - oracle ops regions, reach, decide (see ops_blocking.hpp).
+#include "dexrot/io/ops_blocking.hpp"
+
+#include "dexrot/decide.hpp"
+#include "dexrot/events.hpp"
+#include "dexrot/io/json_io.hpp"
+
+namespace dexrot::io {
+
+using nlohmann::json;
+
+namespace {
+
+template <class FT>
+json surd_json(const ExtendedSurd<FT>& t) {
+  if (t.is_infinite()) return t.sign() > 0 ? "inf" : "-inf";
+  return {{"a", to_json(t.value.rational_part())}, {"b", to_json(t.value.coefficient())}, {"r", to_json(t.value.radicand())}};
+}
+
+template <class FT>
+json angle_json(const AngleValue<FT>& a) {
+  return {{"z", to_json(a.z)}, {"turns", a.turns}};
+}
+
+Sense sense_from(const json& query) {
+  const json& s = require_field(query, "sense");
+  if (s == "ccw") return Sense::ccw;
+  if (s == "cw") return Sense::cw;
+  throw_parse("sense", "expected \"ccw\" or \"cw\"; got " + s.dump().substr(0, 40));
+}
+
+template <class FT>
+json regions_op(const json& query) {
+  ConvexPolygon<FT> poly = polygon_field<FT>(query);
+  auto r = blocking_regions(poly, index_field(query, "i"), index_field(query, "j"), index_field(query, "k"));
+  if (!r) return {{"exists", false}};
+  return {{"exists", true},
+          {"r1", {to_json(r->U1), to_json(r->U2)}},
+          {"r2", {to_json(r->V1), to_json(r->V2)}},
+          {"r3", {to_json(r->W1), to_json(r->W2)}},
+          {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}},
+          {"delta12", to_json(r->delta12)},
+          {"delta23", to_json(r->delta23)}};
+}
+
+template <class FT>
+json candidate_json(const EventCandidate<FT>& c) {
+  json j = {{"event", std::string(event_name(c.kind))}, {"t", surd_json(c.t)}};
+  if (c.kind == EventKind::leaves) {
+    j["contact"] = std::string(contact_name(c.contact));
+    j["end"] = c.end;
+  }
+  if (c.rotation) j["rotation"] = to_json(*c.rotation);
+  if (c.angle) j["angle"] = angle_json(*c.angle);
+  return j;
+}
+
+template <class FT>
+json reach_op(const json& query) {
+  Grip<FT> grip = grip_from_query<FT>(query);
+  long long k = index_field(query, "k");
+  grip.polygon().check_index(k, "k");
+  Sense sense = sense_from(query);
+  TrackingEvent<FT> ev = first_event(grip, static_cast<std::size_t>(k), sense);
+  json out = {{"event", std::string(event_name(ev.kind))},
+              {"t", surd_json(ev.t)},
+              {"at_start", ev.at_start},
+              {"start_blocked_j", ev.start_blocked_j},
+              {"start_blocked_i", ev.start_blocked_i},
+              {"events", json::array()}};
+  if (ev.kind == EventKind::leaves) {
+    out["contact"] = std::string(contact_name(ev.contact));
+    out["end"] = ev.end;
+  }
+  if (ev.rotation) out["rotation"] = to_json(*ev.rotation);
+  if (ev.angle) out["angle"] = angle_json(*ev.angle);
+  for (const auto& c : ev.events) out["events"].push_back(candidate_json(c));
+  auto sense_name = [](std::optional<Sense> s) -> json {
+    if (!s) return nullptr;
+    return *s == Sense::ccw ? "ccw" : "cw";
+  };
+  out["towards_Q"] = sense_name(sense_towards(grip, EventKind::blocked_j));
+  out["towards_P"] = sense_name(sense_towards(grip, EventKind::blocked_i));
+  return out;
+}
+
+/// Polygons with more vertices get too_large: the link graph has n^3 nodes.
+constexpr std::size_t max_decide_vertices = 24;
+
+json triple_json(const EdgeTriple& t) { return json::array({t.i, t.j, t.k}); }
+
+template <class FT>
+json decide_op(const json& query) {
+  const json& field = require_field(query, "polygon");
+  if (field.is_array() && field.size() > max_decide_vertices)
+    throw InputError(ErrorCode::too_large, "field \"polygon\": decide takes at most " +
+                                               std::to_string(max_decide_vertices) + " vertices");
+  ConvexPolygon<FT> poly = polygon_field<FT>(query);
+  RegionGraph<FT> graph(poly);
+  auto cycle = graph.find_cycle();
+  json out = {{"robust", !cycle.empty()}, {"cycle", json::array()}, {"triples", graph.nodes().size()},
+              {"n", poly.size()}};
+  for (const auto& t : cycle) out["cycle"].push_back(triple_json(t));
+  std::size_t max_iterations = 0;
+  for (const auto& [t, r] : graph.nodes()) {
+    auto w = graph.walk(t);
+    if (!w.repeated) continue;
+    max_iterations = std::max(max_iterations, w.iterations);
+    if (!out.contains("walk")) {
+      json chain = json::array();
+      for (const auto& x : w.chain) chain.push_back(triple_json(x));
+      out["walk"] = {{"chain", chain}, {"repeated", w.repeated}, {"iterations", w.iterations}};
+    }
+  }
+  out["max_iterations"] = max_iterations;
+  return out;
+}
+
+}  // namespace
+
+Handler regions_handler() { return on_backends(regions_op<Rational>, regions_op<CppRational>); }
+Handler reach_handler() { return on_backends(reach_op<Rational>, reach_op<CppRational>); }
+Handler decide_handler() { return on_backends(decide_op<Rational>, decide_op<CppRational>); }
+
+}  // namespace dexrot::io

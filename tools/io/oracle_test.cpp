@@ -1,0 +1,534 @@
+// oracle_test.cpp - the oracle protocol (SPEC 4, tools/io/ORACLE.md) and the
+// JSON conversions: hand-checked exact answers per op, one test per error
+// class, and the JSON Lines stream.
+#include "dexrot/force_closure.hpp"
+#include "dexrot/io/json_io.hpp"
+#include "dexrot/io/oracle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace {
+
+using nlohmann::json;
+using dexrot::CppRational;
+using dexrot::ErrorCode;
+using dexrot::InputError;
+using dexrot::Rational;
+using V = dexrot::Vec2<Rational>;
+namespace io = dexrot::io;
+
+// ---- helpers ----
+
+json ask(const json& query) { return json::parse(io::answer_line(query.dump())); }
+json ask_text(const std::string& line) { return json::parse(io::answer_line(line)); }
+
+std::string code_of(const json& answer) { return io::error_code_of(answer); }
+std::string message_of(const json& answer) { return answer.at("error").at("message").get<std::string>(); }
+
+Rational q(const json& v) { return dexrot::parse_rational<Rational>(v.get<std::string>()); }
+V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
+Rational r(const char* text) { return dexrot::parse_rational<Rational>(text); }
+
+/// The worked example: triangle (0,0),(4,0),(1,3); P = (1/3, 1) on e_2 (the
+/// side from (1,3) to (0,0), on y = 3x); Q = (1, 0) on e_0; t = tan(theta/2) = 1/5.
+json triangle_query(const std::string& op) {
+  return {{"op", op},           {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
+          {"i", 2},             {"j", 0},
+          {"P", {"1/3", 1}},    {"Q", {1, 0}},
+          {"t", "1/5"}};
+}
+
+json track_query() {
+  json query = triangle_query("track");
+  query["k"] = 1;
+  return query;
+}
+
+json square() { return {{0, 0}, {2, 0}, {2, 2}, {0, 2}}; }
+
+json edge_contact(int edge, json point) { return {{"edge", edge}, {"point", std::move(point)}}; }
+json raw_contact(json point, json push) { return {{"point", std::move(point)}, {"push", std::move(push)}}; }
+
+/// Expects an error answer with this code; returns its message.
+std::string expect_error(const json& answer, const std::string& code) {
+  EXPECT_EQ(code_of(answer), code) << answer.dump();
+  return answer.contains("error") ? message_of(answer) : std::string();
+}
+
+// ---- motion ----
+
+TEST(Motion, WorkedTriangleExactValues) {
+  json a = ask(triangle_query("motion"));
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["op"], "motion");
+  EXPECT_EQ(a["R"], json({"12/13", "5/13"}));
+  EXPECT_EQ(a["u"], json({"215/507", "-365/1521"}));
+  EXPECT_EQ(a["G"], json({"292/507", "172/169"}));
+  EXPECT_EQ(a["X"], json({"215/507", "-365/1521"}));  // X is the image of v_0 = origin: X = u
+  EXPECT_EQ(a["sP"], "71/117");
+  EXPECT_EQ(a["sQ"], "73/468");
+}
+
+// The values above, checked against their definitions rather than trusted.
+TEST(Motion, WorkedTriangleSatisfiesDefinitions) {
+  json a = ask(triangle_query("motion"));
+  Rational t = r("1/5"), c = q(a["R"][0]), s = q(a["R"][1]);
+  EXPECT_EQ(c, (1 - t * t) / (1 + t * t));
+  EXPECT_EQ(s, 2 * t / (1 + t * t));
+  auto rot = [&](const V& v) { return V(c * v.x - s * v.y, s * v.x + c * v.y); };
+  V u = pt(a["u"]), G = pt(a["G"]), X = pt(a["X"]);
+  V P(r("1/3"), r("1")), Q(r("1"), r("0"));
+  V v0(0, 0), v1(4, 0), v2(1, 3);
+  V d2 = v0 - v2, d0 = v1 - v0;                          // edge directions of e_2 and e_0
+  V n2(d2.y, -d2.x), n0(d0.y, -d0.x);                    // outward normals
+  // P and Q lie on the moved edges, at the reported edge parameters.
+  EXPECT_EQ(rot(v2 + q(a["sP"]) * d2) + u, P);
+  EXPECT_EQ(rot(v0 + q(a["sQ"]) * d0) + u, Q);
+  // G lies on both force lines (through P along R n_2, through Q along R n_0).
+  EXPECT_EQ(dexrot::cross(G - P, rot(n2)), 0);
+  EXPECT_EQ(dexrot::cross(G - Q, rot(n0)), 0);
+  // X is the moved corner of e_2 and e_0, and XG is a diameter of circle(X, P, Q).
+  EXPECT_EQ(X, rot(v0) + u);
+  EXPECT_EQ(dexrot::dot(P - X, P - G), 0);
+  EXPECT_EQ(dexrot::dot(Q - X, Q - G), 0);
+}
+
+TEST(Motion, ZeroRotationIsTheIdentity) {
+  json query = triangle_query("motion");
+  query["t"] = 0;
+  json a = ask(query);
+  EXPECT_EQ(a["R"], json({"1", "0"}));
+  EXPECT_EQ(a["u"], json({"0", "0"}));
+  EXPECT_EQ(a["sP"], "2/3");  // P = v_2 + (2/3)(v_0 - v_2)
+  EXPECT_EQ(a["sQ"], "1/4");
+}
+
+TEST(Motion, CppBackendGivesTheSameAnswer) {
+  json query = triangle_query("motion");
+  json mpq = ask(query);
+  query["backend"] = "cpp";
+  EXPECT_EQ(ask(query), mpq);
+  query["backend"] = "double";
+  EXPECT_EQ(code_of(ask(query)), "parse");
+}
+
+// ---- track ----
+
+TEST(Track, WorkedTriangleExactValues) {
+  json a = ask(track_query());
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["op"], "track");
+  EXPECT_EQ(a["u"], json({"215/507", "-365/1521"}));  // the motion fields are there too
+  EXPECT_EQ(a["M"], json({"139/117", "293/117"}));
+  EXPECT_EQ(a["sM"], "262/351");
+  EXPECT_EQ(a["D"], json({"1/9", "-1/9"}));
+  EXPECT_EQ(a["h2"], "8");  // dist((0,0), line through (4,0),(1,3))^2 = 12^2 / 18
+}
+
+TEST(Track, WorkedTriangleSatisfiesDefinitions) {
+  json a = ask(track_query());
+  Rational c = q(a["R"][0]), s = q(a["R"][1]);
+  auto rot = [&](const V& v) { return V(c * v.x - s * v.y, s * v.x + c * v.y); };
+  V u = pt(a["u"]), G = pt(a["G"]), X = pt(a["X"]), M = pt(a["M"]), D = pt(a["D"]);
+  V v1(4, 0), v2(1, 3), d1 = v2 - v1, n1(d1.y, -d1.x);
+  // M is on the moved e_1 at parameter sM, and GM is perpendicular to e_1.
+  EXPECT_EQ(rot(v1 + q(a["sM"]) * d1) + u, M);
+  EXPECT_EQ(dexrot::dot(M - G, rot(d1)), 0);
+  // D is on the tracking force line and on the circle with diameter XG.
+  EXPECT_EQ(dexrot::cross(D - G, rot(n1)), 0);
+  EXPECT_EQ(dexrot::dot(D - X, D - G), 0);
+  // Lemma 2: |DM|^2 = h2.
+  EXPECT_EQ(dexrot::squared_length(D - M), q(a["h2"]));
+}
+
+TEST(Track, LemmaTwoCentreDoesNotMove) {
+  json query = track_query();
+  query["t"] = "-1/3";
+  EXPECT_EQ(ask(query)["D"], json({"1/9", "-1/9"}));
+}
+
+TEST(Track, CppBackendGivesTheSameAnswer) {
+  json query = track_query();
+  json mpq = ask(query);
+  query["backend"] = "cpp";
+  EXPECT_EQ(ask(query), mpq);
+}
+
+// ---- force_closure ----
+
+/// Square [0,2]^2 with one finger per side, at the given offsets along x / y.
+json square_grip(const char* left_y, const char* right_y, const char* bottom_x, const char* top_x) {
+  return {{"op", "force_closure"},
+          {"polygon", square()},
+          {"contacts",
+           {edge_contact(3, {0, left_y}), edge_contact(1, {2, right_y}), edge_contact(0, {bottom_x, 0}),
+            edge_contact(2, {top_x, 2})}}};
+}
+
+/// The reported unresisted y is nonzero and y . w >= 0 for every reported wrench.
+void expect_unresisted_is_valid(const json& a) {
+  ASSERT_TRUE(a.contains("unresisted")) << a.dump();
+  dexrot::Wrench<Rational> y{q(a["unresisted"][0]), q(a["unresisted"][1]), q(a["unresisted"][2])};
+  EXPECT_TRUE(y[0] != 0 || y[1] != 0 || y[2] != 0);
+  for (const auto& w : a["wrenches"]) {
+    dexrot::Wrench<Rational> v{q(w[0]), q(w[1]), q(w[2])};
+    EXPECT_GE(dexrot::dot3(y, v), 0) << w.dump();
+  }
+}
+
+// Left finger low, right high, bottom left, top right: the two couples turn
+// opposite ways, so equal weights balance them and the grip is force closure.
+TEST(ForceClosure, FourFingersOnASquareCanBeForceClosure) {
+  json a = ask(square_grip("1/2", "3/2", "1/2", "3/2"));
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["force_closure"], true);
+  EXPECT_EQ(a["rank"], 3);
+  EXPECT_FALSE(a.contains("unresisted"));
+  // w = (f.x, f.y, det(c, f)), f = -n_e (inward normal, not normalized).
+  EXPECT_EQ(a["wrenches"], json({{"2", "0", "-1"}, {"-2", "0", "3"}, {"0", "2", "1"}, {"0", "-2", "-3"}}));
+}
+
+// Both couples turn the same way: the torque (0, 0, 1) direction is unresisted.
+TEST(ForceClosure, FourFingersWithBothCouplesAlikeAreNot) {
+  json a = ask(square_grip("1/2", "3/2", "3/2", "1/2"));
+  EXPECT_EQ(a["force_closure"], false);
+  EXPECT_EQ(a["rank"], 3);
+  expect_unresisted_is_valid(a);
+}
+
+TEST(ForceClosure, ThreeFingersNever) {
+  json a = ask({{"op", "force_closure"},
+                {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
+                {"contacts", {edge_contact(0, {1, 0}), edge_contact(1, {3, 1}), edge_contact(2, {"1/3", 1})}}});
+  EXPECT_EQ(a["force_closure"], false);
+  EXPECT_EQ(a["rank"], 3);
+  expect_unresisted_is_valid(a);
+}
+
+TEST(ForceClosure, RawContacts) {
+  json one = ask({{"op", "force_closure"}, {"contacts", {raw_contact({0, 0}, {1, 0})}}});
+  EXPECT_EQ(one["rank"], 1);
+  EXPECT_EQ(one["unresisted"], json({"0", "0", "1"}));  // a pure torque about the origin
+  json none = ask({{"op", "force_closure"}, {"contacts", json::array()}});
+  EXPECT_EQ(none["rank"], 0);
+  EXPECT_EQ(none["force_closure"], false);
+  // The square grip given as raw contacts answers like the edge form.
+  json raw = ask({{"op", "force_closure"},
+                  {"contacts",
+                   {raw_contact({0, "1/2"}, {2, 0}), raw_contact({2, "3/2"}, {-2, 0}), raw_contact({"1/2", 0}, {0, 2}),
+                    raw_contact({"3/2", 2}, {0, -2})}}});
+  EXPECT_EQ(raw["force_closure"], true);
+  EXPECT_EQ(raw["wrenches"], ask(square_grip("1/2", "3/2", "1/2", "3/2"))["wrenches"]);
+}
+
+TEST(ForceClosure, BadContacts) {
+  auto fc = [](json contacts, bool with_polygon = true) {
+    json query = {{"op", "force_closure"}, {"contacts", std::move(contacts)}};
+    if (with_polygon) query["polygon"] = square();
+    return ask(query);
+  };
+  EXPECT_NE(expect_error(fc({edge_contact(0, {1, 1})}), "not_on_edge").find("contacts[0].point"), std::string::npos);
+  expect_error(fc({edge_contact(0, {3, 0})}), "not_on_edge");  // on the edge line, past v_1
+  expect_error(fc({edge_contact(4, {1, 0})}), "bad_index");
+  expect_error(fc({raw_contact({0, 0}, {0, 0})}), "degenerate");
+  expect_error(fc({edge_contact(0, {1, 0})}, false), "parse");  // an edge contact needs the polygon
+  expect_error(fc({{{"edge", 0}, {"point", {1, 0}}, {"push", {0, 1}}}}), "parse");
+  expect_error(fc({{{"point", {1, 0}}}}), "parse");
+  expect_error(fc({1, 2}), "parse");
+  expect_error(fc("none"), "parse");
+  expect_error(fc(json(io::max_contacts + 1, edge_contact(0, {1, 0}))), "too_large");
+}
+
+// ---- the registry ----
+
+TEST(Registry, BuiltInOpsAreListed) {
+  json a = ask_text(R"({"op":"ops","id":7})");
+  for (const char* name : {"motion", "track", "force_closure", "ops"}) {
+    EXPECT_NE(std::find(a["ops"].begin(), a["ops"].end(), name), a["ops"].end()) << name;
+    EXPECT_TRUE(io::has_op(name));
+  }
+  EXPECT_EQ(a["id"], 7);
+}
+
+TEST(Registry, RegisteredOpsAnswerAndTheirErrorsAreClassified) {
+  io::register_op("test_echo", [](const json& query) { return json{{"x", query.at("x")}}; });
+  io::register_op("test_no_solution", [](const json&) -> json { throw InputError(ErrorCode::no_solution, "none"); });
+  io::register_op("test_throws", [](const json&) -> json { throw std::runtime_error("boom"); });
+  io::register_op("test_divides_by_zero", [](const json&) { return json{{"q", dexrot::to_text(Rational(Rational(1) / Rational(0)))}}; });
+  io::register_op("test_not_object", [](const json&) { return json::array(); });
+
+  EXPECT_EQ(ask_text(R"({"op":"test_echo","x":[1],"id":"a"})"), json({{"op", "test_echo"}, {"x", {1}}, {"id", "a"}}));
+  EXPECT_EQ(code_of(ask_text(R"({"op":"test_no_solution"})")), "no_solution");
+  for (const char* op : {"test_throws", "test_divides_by_zero", "test_not_object"}) {
+    json a = ask({{"op", op}, {"id", 3}});
+    EXPECT_TRUE(io::is_internal_error(a)) << a.dump();
+    EXPECT_EQ(a["id"], 3);
+    EXPECT_EQ(a["op"], op);
+  }
+  EXPECT_NE(message_of(ask_text(R"({"op":"test_throws"})")).find("boom"), std::string::npos);
+  EXPECT_FALSE(io::is_internal_error(ask_text(R"({"op":"test_echo","x":1})")));
+  io::register_op("test_echo", [](const json&) { return json{{"replaced", true}}; });
+  EXPECT_EQ(ask_text(R"({"op":"test_echo"})")["replaced"], true);
+}
+
+// ---- one test per error class ----
+
+TEST(Errors, Parse) {
+  expect_error(ask_text(R"({"op": "motion",)"), "parse");           // malformed JSON
+  expect_error(ask_text(R"({"op":"ops"} {"op":"ops"})"), "parse");  // two values on one line
+  for (const char* not_object : {"[1, 2]", "42", "\"motion\"", "null"}) expect_error(ask_text(not_object), "parse");
+  expect_error(ask_text(""), "parse");
+  expect_error(ask_text(" \t "), "parse");
+  expect_error(ask_text(R"({"id":1})"), "parse");  // no op
+  expect_error(ask_text(R"({"op":5})"), "parse");
+
+  json query = triangle_query("motion");
+  query["t"] = 0.2;  // a float
+  std::string msg = expect_error(ask(query), "parse");
+  EXPECT_NE(msg.find("\"t\""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("\"1/3\""), std::string::npos) << msg;
+  expect_error(ask_text(R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":1e0})"), "parse");
+
+  query = triangle_query("motion");
+  query.erase("t");
+  EXPECT_NE(expect_error(ask(query), "parse").find("missing field \"t\""), std::string::npos);
+
+  auto with = [](const char* field, json value) {
+    json query = triangle_query("motion");
+    query[field] = std::move(value);
+    return ask(query);
+  };
+  EXPECT_NE(expect_error(with("i", "2"), "parse").find("\"i\""), std::string::npos);  // a string index
+  expect_error(with("i", 2.0), "parse");
+  expect_error(with("i", true), "parse");
+  EXPECT_NE(expect_error(with("P", "x"), "parse").find("\"P\""), std::string::npos);
+  expect_error(with("P", {1, 2, 3}), "parse");
+  EXPECT_NE(expect_error(with("P", {"1/3", true}), "parse").find("P[1]"), std::string::npos);
+  expect_error(with("polygon", {{"a", 1}}), "parse");
+  EXPECT_NE(expect_error(with("polygon", {{0, 0}, {4, 0}, {1, "x"}}), "parse").find("polygon[2][1]"), std::string::npos);
+  for (json bad : {json(true), json(nullptr), json::array({1}), json::object(), json("1/0"), json("abc"), json(" 1"),
+                   json("0x10"), json(""), json("1e3")})
+    expect_error(with("t", bad), "parse");
+}
+
+TEST(Errors, NotConvex) {
+  auto motion_on = [](json polygon) {
+    json query = triangle_query("motion");
+    query["polygon"] = std::move(polygon);
+    return ask(query);
+  };
+  expect_error(motion_on({{0, 0}, {4, 0}, {1, 1}, {0, 4}}), "not_convex");  // reflex vertex at (1,1)
+  // The convex pentagon (0,0),(2,0),(3,2),(1,3),(-1,2) visited as a pentagram.
+  expect_error(motion_on({{0, 0}, {3, 2}, {-1, 2}, {2, 0}, {1, 3}}), "not_convex");
+}
+
+TEST(Errors, NotCcw) {
+  json query = triangle_query("motion");
+  query["polygon"] = {{0, 0}, {1, 3}, {4, 0}};
+  expect_error(ask(query), "not_ccw");
+}
+
+TEST(Errors, Degenerate) {
+  auto motion_on = [](json polygon) {
+    json query = triangle_query("motion");
+    query["polygon"] = std::move(polygon);
+    return ask(query);
+  };
+  expect_error(motion_on({{0, 0}, {4, 0}, {4, 0}, {1, 3}}), "degenerate");  // repeated vertex
+  expect_error(motion_on({{0, 0}, {2, 0}, {4, 0}, {1, 3}}), "degenerate");  // three collinear
+  expect_error(motion_on({{0, 0}, {4, 0}}), "degenerate");                  // two vertices
+  expect_error(motion_on(json::array()), "degenerate");
+}
+
+TEST(Errors, NotOnEdge) {
+  json query = triangle_query("motion");
+  query["P"] = {1, 1};  // off the line y = 3x
+  std::string msg = expect_error(ask(query), "not_on_edge");
+  EXPECT_NE(msg.find("e_2 runs from (1, 3) to (0, 0)"), std::string::npos) << msg;
+  query["P"] = {2, 6};  // on the line y = 3x, beyond v_2 = (1, 3)
+  expect_error(ask(query), "not_on_edge");
+  query = triangle_query("motion");
+  query["Q"] = {5, 0};  // on the line of e_0, beyond v_1
+  expect_error(ask(query), "not_on_edge");
+}
+
+TEST(Errors, ParallelEdges) {
+  json query = {{"op", "motion"}, {"polygon", square()}, {"i", 0}, {"j", 2},
+                {"P", {1, 0}},    {"Q", {1, 2}},       {"t", "1/2"}};
+  expect_error(ask(query), "parallel_edges");
+}
+
+TEST(Errors, BadIndex) {
+  auto with = [](const char* field, json value) {
+    json query = track_query();
+    query[field] = std::move(value);
+    return ask(query);
+  };
+  expect_error(with("i", 5), "bad_index");
+  expect_error(with("i", -1), "bad_index");
+  expect_error(with("i", 0), "bad_index");  // i == j
+  expect_error(with("k", 2), "bad_index");  // k == i
+  expect_error(with("k", 0), "bad_index");  // k == j
+  expect_error(with("k", 3), "bad_index");
+  expect_error(with("i", json(std::uint64_t(18446744073709551615ull))), "bad_index");
+}
+
+TEST(Errors, Unsupported) {
+  json a = ask_text(R"({"op":"frobnicate","id":{"n":1}})");
+  std::string msg = expect_error(a, "unsupported");
+  EXPECT_NE(msg.find("motion"), std::string::npos) << msg;  // lists what is supported
+  EXPECT_EQ(a["id"], json({{"n", 1}}));
+  EXPECT_EQ(a["op"], "frobnicate");
+}
+
+TEST(Errors, TooLarge) {
+  json query = triangle_query("motion");
+  query["t"] = std::string(600, '7') + "/3";
+  expect_error(ask(query), "too_large");
+  query["t"] = "1" + std::string(511, '0');  // exactly at the limit of 512 characters
+  EXPECT_EQ(code_of(ask(query)), "");
+  query["polygon"] = json(10001, {0, 0});
+  expect_error(ask(query), "too_large");
+  expect_error(ask_text(R"({"op":"ops","id":")" + std::string(io::max_line_bytes, 'x') + "\"}"), "too_large");
+  expect_error(ask_text(std::string(100, '[') + std::string(100, ']')), "too_large");
+}
+
+// ---- numbers ----
+
+TEST(Numbers, DecimalAndIntegerInput) {
+  auto text = [](const json& v) { return dexrot::to_text(io::rational_from_json<Rational>(v, "x")); };
+  EXPECT_EQ(text("0.125"), "1/8");
+  EXPECT_EQ(text("-.5"), "-1/2");
+  EXPECT_EQ(text("12."), "12");
+  EXPECT_EQ(text("+7"), "7");
+  EXPECT_EQ(text("6/4"), "3/2");
+  EXPECT_EQ(text("-0/5"), "0");
+  EXPECT_EQ(text(5), "5");
+  EXPECT_EQ(text(-3), "-3");
+  EXPECT_EQ(text(json(std::uint64_t(18446744073709551615ull))), "18446744073709551615");
+  EXPECT_EQ(text(json(std::int64_t(-9223372036854775807 - 1))), "-9223372036854775808");
+  EXPECT_EQ(dexrot::to_text(io::rational_from_json<CppRational>("0.125", "x")), "1/8");
+}
+
+// dexrot::parse_rational reads digit runs with a leading zero as octal (core
+// bug, reported); json_io must still give the decimal value.
+TEST(Numbers, LeadingZerosAreDecimal) {
+  auto text = [](const json& v) { return dexrot::to_text(io::rational_from_json<Rational>(v, "x")); };
+  EXPECT_EQ(text("0.010"), "1/100");
+  EXPECT_EQ(text("0.08"), "2/25");
+  EXPECT_EQ(text("007"), "7");
+  EXPECT_EQ(text("010/012"), "5/6");
+  EXPECT_EQ(text("-00.090"), "-9/100");
+  EXPECT_EQ(dexrot::to_text(io::rational_from_json<CppRational>("0.09", "x")), "9/100");
+  EXPECT_EQ(text("0." + std::string(509, '0') + "1"), "1/1" + std::string(510, '0'));  // 512 characters
+  try {
+    io::rational_from_json<Rational>("1/00", "x");
+    FAIL() << "zero denominator accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::parse);
+  }
+}
+
+TEST(Numbers, DecimalThroughTheOracle) {
+  json query = triangle_query("motion");
+  query["t"] = 0;
+  query["Q"] = {"0.5", 0};  // sQ = 0.5 / 4
+  EXPECT_EQ(ask(query)["sQ"], "1/8");
+}
+
+TEST(Numbers, IndicesAndOutput) {
+  EXPECT_EQ(io::index_from_json(2, "i"), 2);
+  for (json bad : {json("2"), json(2.0), json(true), json(nullptr)}) {
+    try {
+      io::index_from_json(bad, "i");
+      ADD_FAILURE() << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.code(), ErrorCode::parse);
+    }
+  }
+  EXPECT_EQ(io::to_json(V(r("1/2"), r("-6/2"))), json({"1/2", "-3"}));
+  EXPECT_EQ(io::polygon_from_json<CppRational>(square()).size(), 4u);
+}
+
+// ---- the stream ----
+
+TEST(Stream, OneAnswerPerLineInOrder) {
+  const std::string good = triangle_query("motion").dump();
+  json tracked = track_query();
+  tracked["id"] = {1, 2};
+  std::istringstream in(R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"1/5","id":1})"
+                        "\n"
+                        "{\"op\": \"motion\", \"id\": 2, \"t\": \n"  // malformed
+                        "\n"                                        // blank
+                        R"({"op":"nope","id":"x"})"
+                        "\n" +
+                        tracked.dump() + "\r\n" +  // CRLF
+                        "[1]\n" +
+                        good);  // last line without newline
+  std::ostringstream out;
+  io::run_oracle(in, out);
+  std::istringstream answers(out.str());
+  std::vector<json> a;
+  for (std::string line; std::getline(answers, line);) a.push_back(json::parse(line));
+  ASSERT_EQ(a.size(), 7u) << out.str();
+  EXPECT_EQ(a[0]["id"], 1);
+  EXPECT_EQ(a[0]["sP"], "71/117");
+  EXPECT_EQ(code_of(a[1]), "parse");
+  EXPECT_EQ(code_of(a[2]), "parse");
+  EXPECT_EQ(code_of(a[3]), "unsupported");
+  EXPECT_EQ(a[3]["id"], "x");
+  EXPECT_EQ(a[4]["id"], json({1, 2}));
+  EXPECT_EQ(a[4]["h2"], "8");
+  EXPECT_EQ(code_of(a[5]), "parse");
+  json expected = a[0];
+  expected.erase("id");
+  EXPECT_EQ(a[6], expected);  // bad lines before it left no trace
+}
+
+TEST(Stream, OverlongLineIsSkippedNotSplit) {
+  std::istringstream in(std::string(io::max_line_bytes + 10, ' ') + "\n" + R"({"op":"ops","id":9})" + "\n");
+  std::ostringstream out;
+  io::run_oracle(in, out);
+  std::istringstream answers(out.str());
+  std::string first, second, extra;
+  ASSERT_TRUE(std::getline(answers, first));
+  ASSERT_TRUE(std::getline(answers, second));
+  EXPECT_FALSE(std::getline(answers, extra));
+  EXPECT_EQ(code_of(json::parse(first)), "too_large");
+  EXPECT_EQ(json::parse(second)["id"], 9);
+}
+
+TEST(Stream, EmptyInputGivesNoAnswers) {
+  std::istringstream in("");
+  std::ostringstream out;
+  io::run_oracle(in, out);
+  EXPECT_EQ(out.str(), "");
+}
+
+// Junk of every kind gets one well-formed single-line answer.
+TEST(Stream, AnswerLineNeverThrows) {
+  const std::vector<std::string> junk = {
+      std::string("\0", 1),
+      "{\"op\":\"\xff\xfe\"}",                                  // invalid UTF-8
+      "{\"op\":\"\\ud800\"}",                                   // lone surrogate
+      R"({"op":"motion"})",                                     // no fields at all
+      R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":1e999})",
+      "{\"id\":" + std::string(63, '[') + std::string(63, ']') + ",\"op\":\"ops\"}",  // depth 64
+      "{\"op\":\"" + std::string(1000, 'z') + "\xc3\xa9\"}",  // long op name, multibyte at the cut
+      R"({"op":"track","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"1/5","k":"1"})",
+  };
+  for (const auto& line : junk) {
+    std::string out = io::answer_line(line);
+    EXPECT_EQ(out.find('\n'), std::string::npos);
+    json a = json::parse(out);
+    ASSERT_TRUE(a.is_object());
+    EXPECT_FALSE(io::is_internal_error(a)) << out;
+  }
+  EXPECT_EQ(json::parse(io::answer_line(junk[5]))["id"].size(), 1u);  // depth 64 is accepted
+}
+
+}  // namespace
