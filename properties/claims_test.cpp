@@ -35,6 +35,9 @@ std::string found(const Claim& c) {
       "T.n_bound [ccw_first_rule]",
       "S2.3.containing_triangle [printed]",
       "S2.3.containing_triangle [more_edges_more_triangles]",
+      "A.four_finger_gait [robust_acute]",
+      "A.four_finger_gait [robust_any]",
+      "A.four_finger_gait [exact_acute]",
   };
   return fails.count(c.label()) ? "fails" : "holds";
 }

@@ -143,6 +143,7 @@ struct Registry {
     ops["regions"] = regions_handler();
     ops["reach"] = reach_handler();
     ops["decide"] = decide_handler();
+    ops["gait"] = gait_handler();
   }
 };
 

@@ -1,8 +1,176 @@
-// claims_gait.cpp - the four-finger gait of section 2.2 (SPEC 2).
+// claims_gait.cpp - the four-finger gait of section 2.2 (SPEC 2 row
+// A.four_finger_gait). The check runs the oracle's `gait` op and verifies its
+// answer independently: at every step the two fixed fingers lie on their
+// closed edges, the pusher sits exactly at the foot of the grip centre on its
+// edge (three concurrent force lines: equilibrium), the blocked end
+// configuration has its three contacts on their edges, consecutive steps hand
+// over as the schedule says, and the requested angle is reached.
 #include "dexrot/support/claim_kit.hpp"
+
+#include "dexrot/decide.hpp"
+#include "dexrot/events.hpp"
+#include "dexrot/io/oracle.hpp"
 
 namespace dexrot::support {
 
-std::vector<Claim> gait_claims() { return {}; }
+using io::to_json;
+
+namespace {
+
+enum class GaitReading { robust_acute, robust_any, exact_acute, failure_explained };
+
+bool acute_triangle(const ConvexPolygon<Q>& p) {
+  if (p.size() != 3) return false;
+  for (std::size_t v = 0; v < 3; ++v)
+    if (angle_kind(p.vertex(v + 2), p.vertex(v), p.vertex(v + 1)) != AngleKind::acute) return false;
+  return true;
+}
+
+json angle_json(const AngleValue<Q>& a) { return {{"z", to_json(a.z)}, {"turns", a.turns}}; }
+
+/// A Pythagorean triangle (rational rotations, so every blocked configuration
+/// is rational), a start blocked with G at P (Q = foot of P on e_b), and a
+/// request of up to two turns in the sense that brings G to Q.
+json gait_query(Source& src, GaitReading reading) {
+  std::vector<Pt> tri = gen_pythagorean_polygon(src, 3);
+  ConvexPolygon<Q> poly(tri);
+  static const std::array<std::array<std::size_t, 3>, 6> orders = {
+      {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
+  auto edges = orders[src.pick(6)];
+  Pt P = poly.edge_point(edges[0], gen_open_unit_parameter(src));
+  Pt Qp = foot(P, poly.edge_line(edges[1]));
+  AngleValue<Q> request = AngleValue<Q>::from_half_tangent(Q(1 + src.range(0, 7), 1 + src.range(0, 3)));
+  request.turns += src.range(0, 1);
+  Sense sense = Sense::ccw;
+  if (poly.on_edge(edges[1], Qp) && P != Qp)
+    if (auto s = sense_towards(Grip<Q>(poly, (long long)edges[0], (long long)edges[1], P, Qp), EventKind::blocked_j))
+      sense = *s;
+  if (sense == Sense::cw) request = -request;
+  return {{"op", "gait"},           {"polygon", to_json(tri)},   {"edges", edges},
+          {"P", to_json(P)},        {"Q", to_json(Qp)},          {"angle", angle_json(request)},
+          {"mode", reading == GaitReading::exact_acute ? "exact" : "robust"}};
+}
+
+AngleValue<Q> angle_from(const json& a) {
+  return {io::point_from_json<Q>(a.at("z"), "z"), a.at("turns").get<std::int64_t>()};
+}
+
+/// The independent checks of one step of the oracle's answer; "" when all hold.
+std::string step_problem(const ConvexPolygon<Q>& poly, const json& step, std::size_t n) {
+  auto finger = [&](const json& f) {
+    return std::make_pair(static_cast<std::size_t>(f.at("edge").get<long long>()), io::point_from_json<Q>(f.at("point"), "point"));
+  };
+  auto [a, P] = finger(step.at("fixed")[0]);
+  auto [b, Qp] = finger(step.at("fixed")[1]);
+  auto [c, M] = finger(step.at("pusher"));
+  std::string at = "step " + std::to_string(n) + ": ";
+  if (!poly.on_edge(a, P) || !poly.on_edge(b, Qp)) return at + "a fixed finger is off its edge";
+  if (!poly.on_edge(c, M)) return at + "the pusher is off its edge";
+  Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
+  if (M != foot(g.grip_centre(Pose<Q>::identity()), poly.edge_line(c)))
+    return at + "the pusher is not at the foot of G: not in equilibrium";
+  if (!step.at("equilibrium_start").get<bool>()) return at + "the oracle reports no equilibrium at the start";
+  if (step.contains("end_contacts")) {
+    const json& e = step["end_contacts"];
+    Pt Pe = io::point_from_json<Q>(e[0], "P"), Qe = io::point_from_json<Q>(e[1], "Q"), Re = io::point_from_json<Q>(e[2], "R");
+    if (!poly.on_edge(a, Pe) || !poly.on_edge(b, Qe) || !poly.on_edge(c, Re)) return at + "an end contact is off its edge";
+    if (!step.at("equilibrium_end").get<bool>()) return at + "no equilibrium at the end";
+  }
+  return "";
+}
+
+/// When the robust gait stops at a step s >= 1 because a contact leaves, that
+/// step broke Lemma 5's hypothesis: the distance of its fixed fingers is not in
+/// Delta_Omega of (previous triple) -> (this triple), or the regions are missing.
+Outcome check_failure_explained(const json& q, const ConvexPolygon<Q>& poly) {
+  json answer = io::answer(q);
+  if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+  const json& steps = answer.at("steps");
+  if (answer.at("reached").get<bool>() || steps.size() < 2 || steps.back().at("event") != "leaves")
+    return not_met("the gait did not stop with a contact leaving after its first step");
+  const json& last = steps.back();
+  auto edge = [](const json& f) { return static_cast<long long>(f.at("edge").get<std::size_t>()); };
+  long long b = edge(last.at("fixed")[0]), c = edge(last.at("fixed")[1]), a = edge(last.at("pusher"));
+  Pt V = io::point_from_json<Q>(last.at("fixed")[0].at("point"), "V"), W = io::point_from_json<Q>(last.at("fixed")[1].at("point"), "W");
+  auto from = blocking_regions(poly, a, b, c), to = blocking_regions(poly, b, c, a);
+  std::optional<std::array<Q, 2>> omega;
+  if (from && to) omega = lemma5_overlap(*from, *to);
+  bool in_omega = omega && in_distance_range(*omega, squared_length(W - V));
+  Outcome o = met(!in_omega, {{"failing_step", steps.size() - 1},
+                              {"VW2", to_json(squared_length(W - V))},
+                              {"omega", omega ? to_json(*omega) : json(nullptr)},
+                              {"oracle", {{"reached", false}, {"reason", answer.at("reason")}}}});
+  o.tags.push_back(omega ? "outside Delta_Omega" : "no Delta_Omega");
+  return o;
+}
+
+Outcome check_gait(const json& q, GaitReading reading) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  if (reading != GaitReading::robust_any && !acute_triangle(poly)) return not_met("not an acute triangle");
+  if (reading == GaitReading::failure_explained) return check_failure_explained(q, poly);
+  if (poly.size() != 3) return not_met("the four-finger algorithm of section 2.2 is for triangles");
+  Pt P = io::point_field<Q>(q, "P"), Qp = io::point_field<Q>(q, "Q");
+  const json& e = io::require_field(q, "edges");
+  std::size_t a = e.at(0), b = e.at(1), c = e.at(2);
+  if (!poly.on_edge(a, P) || !poly.on_edge(b, Qp) || P == Qp || poly.edges_parallel(a, b))
+    return not_met("the start is not a grip");
+  Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
+  if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
+  AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
+  Sense want = compare(request, AngleValue<Q>::zero()) < 0 ? Sense::cw : Sense::ccw;
+  if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
+  json answer = io::answer(q);
+  if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+  std::string problem;
+  const json& steps = answer.at("steps");
+  for (std::size_t n = 0; n < steps.size() && problem.empty(); ++n) {
+    problem = step_problem(poly, steps[n], n);
+    if (problem.empty() && n > 0) {  // the hand-over: new fixed fingers = old second fixed and pusher at the end
+      const json& prev = steps[n - 1].at("end_contacts");
+      if (steps[n].at("fixed")[0].at("point") != prev[1] || steps[n].at("fixed")[1].at("point") != prev[2] ||
+          steps[n].at("free") != (steps[n - 1].at("free").get<int>() + 1) % 4)
+        problem = "step " + std::to_string(n) + ": the fingers are not handed over as the schedule says";
+    }
+  }
+  bool reached = answer.at("reached").get<bool>();
+  AngleValue<Q> total = angle_from(answer.at("total"));
+  int cmp = compare(total, request);
+  bool enough = want == Sense::ccw ? cmp >= 0 : cmp <= 0;
+  if (reading == GaitReading::exact_acute) enough = cmp == 0;
+  bool holds = problem.empty() && reached && enough;
+  json witness = {{"steps", steps.size()},
+                  {"problem", problem},
+                  {"oracle", {{"reached", reached}, {"total", answer.at("total")}}}};
+  if (!reached) witness["oracle"]["reason"] = answer.at("reason");
+  Outcome o = met(holds, witness);
+  o.tags.push_back(steps.size() > 3 ? "more than 3 steps" : "at most 3 steps");
+  if (!acute_triangle(poly)) o.tags.push_back("not acute");
+  return o;
+}
+
+}  // namespace
+
+std::vector<Claim> gait_claims() {
+  using E = Expectation;
+  std::vector<Claim> c;
+  c.push_back({"A.four_finger_gait", "robust_acute",
+               "acute triangle, start blocked: pushing each step until blocked keeps three fingers in contact and in "
+               "equilibrium and reaches the requested angle",
+               "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::robust_acute); },
+               [](const json& q) { return check_gait(q, GaitReading::robust_acute); }, {"more than 3 steps"}});
+  c.push_back({"A.four_finger_gait", "robust_any", "robust_acute for any triangle", "gait", E::to_find_out,
+               [](Source& s) { return gait_query(s, GaitReading::robust_any); },
+               [](const json& q) { return check_gait(q, GaitReading::robust_any); }, {"not acute"}});
+  c.push_back({"A.four_finger_gait", "exact_acute",
+               "acute triangle: with precalculated slip the last step stops part way and the total is exactly the request",
+               "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::exact_acute); },
+               [](const json& q) { return check_gait(q, GaitReading::exact_acute); }, {"more than 3 steps"}});
+  c.push_back({"A.four_finger_gait", "failure_explained",
+               "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "
+               "distance outside Lemma 5's Delta_Omega",
+               "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::robust_acute); },
+               [](const json& q) { return check_gait(q, GaitReading::failure_explained); }});
+  return c;
+}
 
 }  // namespace dexrot::support

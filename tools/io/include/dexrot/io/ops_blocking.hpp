@@ -16,6 +16,13 @@
 //          regions), walk (the choice-rule iteration from the first robust
 //          start: chain, repeated, iterations), max_iterations over all starts
 //          whose walk repeats, n.
+// gait     in: polygon, edges [a, b, c], P (on e_a), Q (on e_b), angle
+//          ({"t": "p/q", "turns": k} or {"z": [x, y], "turns": k}; its sign is
+//          the sense), mode ("robust" | "exact"), max_steps (default 64).
+//          out: sense, reached, reason (when not reached), total {z, turns},
+//          steps: [{free, fixed: [{finger, edge, point}] x2, pusher, event,
+//          partial, rotation, total, equilibrium_start, equilibrium_end,
+//          end_contacts}] (points in the body frame).
 #pragma once
 
 #include "dexrot/io/oracle.hpp"
@@ -25,5 +32,6 @@ namespace dexrot::io {
 Handler regions_handler();
 Handler reach_handler();
 Handler decide_handler();
+Handler gait_handler();  // ops_gait.cpp
 
 }  // namespace dexrot::io

@@ -1,0 +1,197 @@
+// gait.hpp - the four-finger algorithm of section 2.2 and its robust version
+// (SPEC 2 row A.four_finger_gait; oracle op `gait`).
+//
+// Four fingers f0..f3 and a cycle of three edges (a, b, c) (a triangle's
+// edges, or the edges of a containing triangle of a polygon). In step s the
+// finger f_{s mod 4} is free, f_{s+1} and f_{s+2} are fixed on the first two
+// edges of the step's triple and f_{s+3} pushes on the third (it tracks the
+// foot M of the grip centre, so the three force lines stay concurrent). After
+// the step f_{s+1} is released and the free finger f_s pushes on its edge; the
+// triple turns (a, b, c) -> (b, c, a).
+//
+// Each step is computed in the body frame at the step's start (the plane frame
+// of that step coincides with the body there), so the fixed fingers are body
+// points. A step ends at the first event of the motion (events.hpp):
+//  * blocked_j (G reaches the second fixed finger): the body is blocked; the
+//    next step starts from this configuration. Its body contact points are
+//    rational exactly when the rotation is (|z|^2 a rational square, e.g. on
+//    polygons whose edge normals have rational length); otherwise the gait
+//    stops with reason "irrational" rather than round anything;
+//  * blocked_i, or a contact leaving its edge: the gait stops and says why.
+// Mode `robust` pushes every step until the body is blocked and stops after
+// the step at which the total reaches the request (it may overshoot: that is
+// what sensing-only control does). Mode `exact` stops the last step part way,
+// exactly at the requested total, when no event comes first.
+#pragma once
+
+#include "dexrot/events.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dexrot {
+
+enum class GaitMode { robust, exact };
+
+template <class FT>
+struct GaitFinger {
+  int finger = 0;         ///< 0..3
+  std::size_t edge = 0;
+  Point2<FT> point;       ///< body frame
+};
+
+template <class FT>
+struct GaitStep {
+  int free_finger = 0;
+  GaitFinger<FT> fixed_first, fixed_second;  ///< on the triple's first and second edge
+  GaitFinger<FT> pusher;                     ///< at the tracking foot M at the step's start
+  TrackingEvent<FT> event;                   ///< what ended the step (unless partial)
+  bool partial = false;                      ///< exact mode: stopped at the requested total
+  AngleValue<FT> rotation;                   ///< signed rotation of this step
+  AngleValue<FT> total;                      ///< signed total after this step
+  bool equilibrium_start = false;            ///< three force lines concurrent at the start
+  bool equilibrium_end = false;              ///< ... and at the end (blocked steps)
+  /// Body contact points at the end (blocked: the three fingers of the blocked
+  /// configuration; partial: when the pose there is rational).
+  std::optional<std::array<Point2<FT>, 3>> end_contacts;
+};
+
+template <class FT>
+struct GaitResult {
+  Sense sense = Sense::ccw;
+  std::vector<GaitStep<FT>> steps;
+  AngleValue<FT> total;
+  bool reached = false;
+  std::string reason;  ///< why the gait stopped before reaching the request ("" if reached)
+};
+
+namespace detail {
+
+/// tan(theta/2) of an angle 0 < theta <= pi given by its direction (arg z = theta).
+template <class FT>
+ExtendedSurd<FT> half_tangent_of(const Vec2<FT>& z) {
+  if (sign_of(z.y) == 0) return ExtendedSurd<FT>::plus_infinity();  // theta = pi
+  return ExtendedSurd<FT>(Surd<FT>(FT(-z.x / z.y), FT(FT(1) / z.y), squared_length(z)));
+}
+
+template <class FT>
+bool concurrent_at(const Grip<FT>& g, std::size_t k, const Pose<FT>& pose, const Point2<FT>& pusher_body) {
+  return force_lines_concurrent(g, k, pusher_body, pose);
+}
+
+/// The rational rotation of direction z, if |z| is rational.
+template <class FT>
+std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
+  std::optional<FT> m = exact_sqrt(squared_length(z));
+  if (!m) return std::nullopt;
+  return Rotation<FT>{FT(z.x / *m), FT(z.y / *m)};
+}
+
+}  // namespace detail
+
+/// Runs the gait. `edges` = (a, b, c), P on closed e_a and Q on closed e_b are
+/// the first step's fixed fingers (body = plane at the start), the request is
+/// a signed exact angle (its sign gives the sense). Throws InputError for bad
+/// input (indices, contacts off their edges, P == Q); a gait that cannot go on
+/// returns with `reason` set.
+template <class FT>
+GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3> edges, Point2<FT> P, Point2<FT> Q,
+                        const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
+  for (std::size_t e : edges) poly.check_index(static_cast<long long>(e), "edges[]");
+  if (edges[0] == edges[1] || edges[1] == edges[2] || edges[0] == edges[2])
+    throw InputError(ErrorCode::bad_index, "the gait's three edges must be distinct");
+  GaitResult<FT> out;
+  const AngleValue<FT> zero = AngleValue<FT>::zero();
+  out.sense = compare(request, zero) < 0 ? Sense::cw : Sense::ccw;
+  const bool ccw = out.sense == Sense::ccw;
+  const AngleValue<FT> goal = ccw ? request : -request;  // magnitude
+  AngleValue<FT> turned = zero;                           // magnitude so far
+  out.total = zero;
+  int free_finger = 0;
+  for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
+    if (s == max_steps) {
+      out.reason = "step limit of " + std::to_string(max_steps) + " reached";
+      return out;
+    }
+    const std::size_t a = edges[0], b = edges[1], c = edges[2];
+    Grip<FT> g(poly, static_cast<long long>(a), static_cast<long long>(b), P, Q);
+    GaitStep<FT> step;
+    step.free_finger = free_finger;
+    step.fixed_first = {(free_finger + 1) % 4, a, P};
+    step.fixed_second = {(free_finger + 2) % 4, b, Q};
+    Pose<FT> start = Pose<FT>::identity();
+    TrackingState<FT> st0 = tracking_state(g, c, start);
+    step.pusher = {(free_finger + 3) % 4, c, st0.M};
+    if (sign_of(st0.s_M) < 0 || sign_of(FT(st0.s_M - 1)) > 0) {
+      out.reason = "step " + std::to_string(s) + ": the pusher's contact (the foot of G on e_" + std::to_string(c) +
+                   ") is off its edge";
+      return out;
+    }
+    step.equilibrium_start = detail::concurrent_at(g, c, start, st0.M);
+    step.event = first_event(g, c, out.sense);
+    const TrackingEvent<FT>& ev = step.event;
+    AngleValue<FT> left = goal - turned;
+    // Exact mode: does the request end inside this step, before its event?
+    if (mode == GaitMode::exact) {
+      bool before_pi = compare(left, AngleValue<FT>::from_direction(Vec2<FT>(FT(-1), FT(0)))) <= 0 && left.turns == 0;
+      if (before_pi) {
+        ExtendedSurd<FT> t_left = detail::half_tangent_of(left.z);
+        if (!ccw) t_left = -t_left;
+        if (compare_along(t_left, ev.t, out.sense) <= 0) {
+          step.partial = true;
+          step.rotation = ccw ? left : -left;
+          turned = goal;
+          out.total = request;
+          step.total = out.total;
+          if (auto R = detail::rational_rotation(Vec2<FT>(left.z.x, ccw ? left.z.y : FT(-left.z.y)))) {
+            Pose<FT> end = g.pose_for(*R);
+            TrackingState<FT> st = tracking_state(g, c, end);
+            step.end_contacts = std::array<Point2<FT>, 3>{end.to_body(P), end.to_body(Q), end.to_body(st.M)};
+            step.equilibrium_end = detail::concurrent_at(g, c, end, end.to_body(st.M));
+          }
+          out.steps.push_back(step);
+          break;
+        }
+      }
+    }
+    if (!reaches(ev, EventKind::blocked_j)) {
+      out.steps.push_back(step);
+      out.reason = "step " + std::to_string(s) + ": " +
+                   (ev.kind == EventKind::leaves
+                        ? "contact " + std::string(contact_name(ev.contact)) + " leaves its edge before the body is blocked"
+                        : std::string("G reaches the first fixed finger (blocked_i) instead of the second"));
+      return out;
+    }
+    step.rotation = *ev.angle;
+    AngleValue<FT> magnitude = ccw ? *ev.angle : -*ev.angle;
+    turned = turned + magnitude;
+    out.total = out.total + step.rotation;
+    step.total = out.total;
+    std::optional<Pose<FT>> end = blocked_pose(g, ev);
+    if (!end) {
+      out.steps.push_back(step);
+      out.reason = "step " + std::to_string(s) +
+                   ": the blocked configuration has irrational body coordinates (|z|^2 is not a rational square)";
+      return out;
+    }
+    TrackingState<FT> st = tracking_state(g, c, *end);
+    Point2<FT> Pb = end->to_body(P), Qb = end->to_body(Q), Rb = end->to_body(st.M);
+    step.end_contacts = std::array<Point2<FT>, 3>{Pb, Qb, Rb};
+    step.equilibrium_end = detail::concurrent_at(g, c, *end, Rb);
+    out.steps.push_back(step);
+    // Reassign: f_{s+1} released, the free finger pushes; the triple turns.
+    edges = {b, c, a};
+    P = Qb;
+    Q = Rb;
+    free_finger = (free_finger + 1) % 4;
+    if (P == Q) {
+      out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
+      return out;
+    }
+  }
+  out.reached = true;
+  return out;
+}
+
+}  // namespace dexrot

@@ -1,0 +1,105 @@
+// ops_gait.cpp - the oracle op `gait` (section 2.2; see ops_blocking.hpp).
+#include "dexrot/gait.hpp"
+#include "dexrot/io/json_io.hpp"
+#include "dexrot/io/ops_blocking.hpp"
+
+namespace dexrot::io {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t max_gait_steps = 4096;
+
+template <class FT>
+json angle_out(const AngleValue<FT>& a) {
+  return {{"z", to_json(a.z)}, {"turns", a.turns}};
+}
+
+/// {"t": "p/q", "turns": k} (2 atan t + k 2pi) or {"z": [x, y], "turns": k}
+/// (arg z in [0, 2pi) + k 2pi).
+template <class FT>
+AngleValue<FT> angle_in(const json& query) {
+  const json& a = require_field(query, "angle");
+  if (!a.is_object()) throw_parse("angle", "expected {\"t\": \"1/2\", \"turns\": 0} or {\"z\": [x, y], \"turns\": 0}");
+  long long turns = 0;
+  if (a.contains("turns")) {
+    const json& k = a["turns"];
+    if (!k.is_number_integer() || std::llabs(k.get<long long>()) > 1000)
+      throw InputError(ErrorCode::parse, "field \"angle.turns\": expected an integer in -1000..1000");
+    turns = k.get<long long>();
+  }
+  AngleValue<FT> v;
+  if (a.contains("t")) {
+    v = AngleValue<FT>::from_half_tangent(rational_from_json<FT>(a["t"], "angle.t"));
+  } else if (a.contains("z")) {
+    Vec2<FT> z = point_from_json<FT>(a["z"], "angle.z");
+    if (sign_of(z.x) == 0 && sign_of(z.y) == 0) throw InputError(ErrorCode::degenerate, "field \"angle.z\": zero direction");
+    v = AngleValue<FT>::from_direction(z);
+  } else {
+    throw_parse("angle", "needs \"t\" or \"z\"");
+  }
+  v.turns += turns;
+  return v;
+}
+
+template <class FT>
+json finger_json(const GaitFinger<FT>& f) {
+  return {{"finger", f.finger}, {"edge", f.edge}, {"point", to_json(f.point)}};
+}
+
+template <class FT>
+json gait_op(const json& query) {
+  ConvexPolygon<FT> poly = polygon_field<FT>(query);
+  const json& e = require_field(query, "edges");
+  if (!e.is_array() || e.size() != 3) throw_parse("edges", "expected three edge indices [a, b, c]");
+  std::array<std::size_t, 3> edges{};
+  for (std::size_t n = 0; n < 3; ++n) {
+    long long v = index_from_json(e[n], element_path("edges", n));
+    poly.check_index(v, "edges[]");
+    edges[n] = static_cast<std::size_t>(v);
+  }
+  GaitMode mode = GaitMode::robust;
+  if (query.contains("mode")) {
+    if (query["mode"] == "exact") mode = GaitMode::exact;
+    else if (query["mode"] != "robust") throw_parse("mode", "expected \"robust\" or \"exact\"");
+  }
+  std::size_t max_steps = 64;
+  if (query.contains("max_steps")) {
+    const json& m = query["max_steps"];
+    if (!m.is_number_integer() || m.get<long long>() < 1) throw_parse("max_steps", "expected a positive integer");
+    if (m.get<long long>() > static_cast<long long>(max_gait_steps))
+      throw InputError(ErrorCode::too_large, "field \"max_steps\": at most " + std::to_string(max_gait_steps));
+    max_steps = static_cast<std::size_t>(m.get<long long>());
+  }
+  // The fixed fingers are validated by the core (Grip): on their edges, edges not parallel.
+  GaitResult<FT> r = run_gait(poly, edges, point_field<FT>(query, "P"), point_field<FT>(query, "Q"),
+                              angle_in<FT>(query), mode, max_steps);
+  json steps = json::array();
+  for (const auto& s : r.steps) {
+    json j = {{"free", s.free_finger},
+              {"fixed", {finger_json(s.fixed_first), finger_json(s.fixed_second)}},
+              {"pusher", finger_json(s.pusher)},
+              {"event", s.partial ? "partial" : std::string(event_name(s.event.kind))},
+              {"partial", s.partial},
+              {"equilibrium_start", s.equilibrium_start},
+              {"equilibrium_end", s.equilibrium_end}};
+    if (s.partial || reaches(s.event, EventKind::blocked_j)) {
+      j["rotation"] = angle_out(s.rotation);
+      j["total"] = angle_out(s.total);
+    }
+    if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
+    if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));
+    steps.push_back(j);
+  }
+  json out = {{"sense", r.sense == Sense::ccw ? "ccw" : "cw"}, {"reached", r.reached}, {"total", angle_out(r.total)},
+              {"steps", steps}};
+  if (!r.reached) out["reason"] = r.reason;
+  return out;
+}
+
+}  // namespace
+
+Handler gait_handler() { return on_backends(gait_op<Rational>, gait_op<CppRational>); }
+
+}  // namespace dexrot::io
