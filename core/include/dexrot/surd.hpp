@@ -231,7 +231,7 @@ template <class FT>
 struct QuadraticRoot {
   Surd<FT> value;
   int multiplicity = 1;  ///< 1 or 2
-  int slope = 0;         ///< sign of the polynomial's derivative at the root (0 for a double root)
+  int slope = 0;         ///< sign of the polynomial's derivative at the root (0 for a repeated root)
 };
 
 /// The real roots of A t^2 + B t + C, ascending.
