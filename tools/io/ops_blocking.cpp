@@ -22,13 +22,6 @@ json angle_json(const AngleValue<FT>& a) {
   return {{"z", to_json(a.z)}, {"turns", a.turns}};
 }
 
-Sense sense_from(const json& query) {
-  const json& s = require_field(query, "sense");
-  if (s == "ccw") return Sense::ccw;
-  if (s == "cw") return Sense::cw;
-  throw_parse("sense", "expected \"ccw\" or \"cw\"; got " + s.dump().substr(0, 40));
-}
-
 template <class FT>
 json regions_op(const json& query) {
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
@@ -60,7 +53,7 @@ json reach_op(const json& query) {
   Grip<FT> grip = grip_from_query<FT>(query);
   long long k = index_field(query, "k");
   grip.polygon().check_index(k, "k");
-  Sense sense = sense_from(query);
+  Sense sense = sense_field(query);
   TrackingEvent<FT> ev = first_event(grip, static_cast<std::size_t>(k), sense);
   json out = {{"event", std::string(event_name(ev.kind))},
               {"t", surd_json(ev.t)},
@@ -117,6 +110,13 @@ json decide_op(const json& query) {
 }
 
 }  // namespace
+
+Sense sense_field(const json& query) {
+  const json& s = require_field(query, "sense");
+  if (s == "ccw") return Sense::ccw;
+  if (s == "cw") return Sense::cw;
+  throw_parse("sense", "expected \"ccw\" or \"cw\"; got " + s.dump().substr(0, 40));
+}
 
 Handler regions_handler() { return on_backends(regions_op<Rational>, regions_op<CppRational>); }
 Handler reach_handler() { return on_backends(reach_op<Rational>, reach_op<CppRational>); }

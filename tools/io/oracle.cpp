@@ -60,65 +60,14 @@ json track_op(const json& query) {
   return out;
 }
 
-/// object[name] of a nested object named `path`; parse error naming path.name.
-const json& require_member(const json& object, std::string_view path, std::string_view name) {
-  auto it = object.find(name);
-  if (it == object.end()) throw InputError(ErrorCode::parse, "missing field \"" + member_path(path, name) + "\"");
-  return *it;
-}
-
-/// {"edge": e, "point": [x, y]}: a finger on the closed edge e pushing along its inward normal.
-template <class FT>
-Contact<FT> edge_contact(const json& c, const std::string& path, const std::optional<ConvexPolygon<FT>>& poly) {
-  const std::string edge_path = member_path(path, "edge");
-  if (!poly) throw_parse(edge_path, "an edge contact needs the query field \"polygon\"");
-  long long e = index_from_json(require_member(c, path, "edge"), edge_path);
-  poly->check_index(e, edge_path.c_str());
-  Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
-  auto edge = static_cast<std::size_t>(e);
-  if (!poly->on_edge(edge, point))
-    throw InputError(ErrorCode::not_on_edge, "field \"" + member_path(path, "point") + "\": " + point_text(point) +
-                                                 " is not on the closed edge e_" + std::to_string(e) + " from " +
-                                                 point_text(poly->vertex(edge)) + " to " +
-                                                 point_text(poly->vertex(edge + 1)));
-  return {point, -poly->outward_normal(edge)};
-}
-
-/// {"point": [x, y], "push": [dx, dy]}: a raw frictionless contact, push != 0.
-template <class FT>
-Contact<FT> raw_contact(const json& c, const std::string& path) {
-  Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
-  Vec2<FT> push = point_from_json<FT>(require_member(c, path, "push"), member_path(path, "push"));
-  if (sign_of(push.x) == 0 && sign_of(push.y) == 0)
-    throw InputError(ErrorCode::degenerate, "field \"" + member_path(path, "push") + "\": the push direction is zero");
-  return {point, push};
-}
-
-template <class FT>
-Contact<FT> contact_from_json(const json& c, const std::string& path, const std::optional<ConvexPolygon<FT>>& poly) {
-  if (!c.is_object())
-    throw_parse(path, "expected a contact {\"edge\": e, \"point\": [x, y]} or {\"point\": [x, y], \"push\": [dx, dy]}; got " +
-                          describe_type(c));
-  bool by_edge = c.contains("edge"), by_push = c.contains("push");
-  if (by_edge && by_push) throw_parse(path, "give either \"edge\" or \"push\", not both");
-  if (!by_edge && !by_push) throw_parse(path, "a contact needs \"edge\" (with the query's polygon) or \"push\"");
-  return by_edge ? edge_contact<FT>(c, path, poly) : raw_contact<FT>(c, path);
-}
-
 /// force_closure - in: contacts, polygon (needed by edge contacts). out:
 /// force_closure, rank, wrenches, and unresisted when not force closure.
 template <class FT>
 json force_closure_op(const json& query) {
   std::optional<ConvexPolygon<FT>> poly;
   if (query.contains("polygon")) poly.emplace(polygon_field<FT>(query));
-  const json& list = require_field(query, "contacts");
-  if (!list.is_array()) throw_parse("contacts", "expected an array of contacts; got " + describe_type(list));
-  if (list.size() > max_contacts)
-    throw InputError(ErrorCode::too_large, "field \"contacts\": " + std::to_string(list.size()) +
-                                               " contacts; the limit is " + std::to_string(max_contacts));
   std::vector<Wrench<FT>> wrenches;
-  for (std::size_t a = 0; a < list.size(); ++a)
-    wrenches.push_back(contact_wrench(contact_from_json<FT>(list[a], element_path("contacts", a), poly)));
+  for (const auto& c : contacts_field<FT>(query, poly)) wrenches.push_back(contact_wrench(c));
   std::optional<Wrench<FT>> unresisted = unresisted_direction(wrenches);
   json out = {{"force_closure", !unresisted.has_value()}, {"rank", wrench_rank(wrenches)}, {"wrenches", to_json(wrenches)}};
   if (unresisted) out["unresisted"] = to_json(*unresisted);

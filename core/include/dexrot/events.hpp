@@ -311,12 +311,7 @@ std::optional<EventCandidate<FT>> leave_candidate(const TrigForm<FT>& f, Contact
 
 template <class FT>
 void validate_tracking_edge(const Grip<FT>& grip, std::size_t k) {
-  const std::size_t n = grip.polygon().size();
-  if (k >= n)
-    throw InputError(ErrorCode::bad_index,
-                     "edge index k = " + std::to_string(k) + " is outside 0.." + std::to_string(n - 1));
-  if (k == grip.i() || k == grip.j())
-    throw InputError(ErrorCode::bad_index, "the tracking edge k must differ from i and j");
+  check_tracking_edge(grip, static_cast<long long>(k));  // tracking.hpp: range, k != i, j
   if (grip.P() == grip.Q())
     throw InputError(ErrorCode::degenerate,
                      "P == Q (both at the shared vertex of e_i and e_j): the grip does not determine a motion");

@@ -23,13 +23,13 @@ template <class FT>
 using Wrench = std::array<FT, 3>;
 
 template <class FT>
-struct Contact {
+struct PointContact {
   Point2<FT> point;
   Vec2<FT> push;  ///< direction of the force the finger applies (the inward normal)
 };
 
 template <class FT>
-Wrench<FT> contact_wrench(const Contact<FT>& c) {
+Wrench<FT> contact_wrench(const PointContact<FT>& c) {
   return {c.push.x, c.push.y, cross(c.point, c.push)};
 }
 
@@ -115,7 +115,7 @@ bool positively_spans_four(const std::array<Wrench<FT>, 4>& w) {
 }
 
 template <class FT>
-bool is_force_closure(const std::vector<Contact<FT>>& contacts) {
+bool is_force_closure(const std::vector<PointContact<FT>>& contacts) {
   std::vector<Wrench<FT>> w;
   w.reserve(contacts.size());
   for (const auto& c : contacts) w.push_back(contact_wrench(c));

@@ -7,6 +7,7 @@
 
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
+#include "dexrot/io/ops_blocking.hpp"
 
 namespace dexrot::support {
 
@@ -17,13 +18,6 @@ namespace {
 // ---------------------------------------------------------------- helpers
 
 json sense_json(Sense s) { return s == Sense::ccw ? "ccw" : "cw"; }
-
-Sense sense_field(const json& q) {
-  const json& s = io::require_field(q, "sense");
-  if (s == "ccw") return Sense::ccw;
-  if (s == "cw") return Sense::cw;
-  io::throw_parse("sense", "expected \"ccw\" or \"cw\"");
-}
 
 /// The event as the oracle's `reach` op reports it.
 json event_json(const TrackingEvent<Q>& ev) {
@@ -58,7 +52,7 @@ Pt region_point(const ConvexPolygon<Q>& poly, const BlockingRegions<Q>& r, const
 std::optional<TrackingEvent<Q>> event_of(const json& q, std::string* why) {
   try {
     Grip<Q> g = io::grip_from_query<Q>(q);
-    return first_event(g, k_of(q, g), sense_field(q));
+    return first_event(g, k_of(q, g), io::sense_field(q));
   } catch (const InputError& e) {
     if (e.code() != ErrorCode::not_on_edge && e.code() != ErrorCode::degenerate &&
         e.code() != ErrorCode::parallel_edges)
@@ -234,7 +228,7 @@ Outcome check_l3(const json& q, L3Reading reading) {
   if (!(sign_of(sM) > 0 && sM < 1)) return not_met("the tracking finger is not strictly inside BC");
   Q PQ2 = squared_length(g.Q() - g.P());
   Q hB2 = squared_distance(B, poly.edge_line(2)), hC2 = squared_distance(C, poly.edge_line(0));
-  Sense sense = sense_field(q);
+  Sense sense = io::sense_field(q);
   json base = {{"PQ2", to_json(PQ2)}, {"hB2", to_json(hB2)}, {"hC2", to_json(hC2)}, {"sM0", to_json(sM)},
                {"angles", {angle_kind_name(kA), angle_kind_name(kB), angle_kind_name(kC)}}};
   std::vector<std::string> tags = {std::string("B ") + angle_kind_name(kB), std::string("C ") + angle_kind_name(kC)};
@@ -301,7 +295,7 @@ Outcome check_l4(const json& q) {
   auto ev = event_of(q, &why);
   if (!ev) return not_met(why);
   Grip<Q> g = io::grip_from_query<Q>(q);
-  if (sense_towards(g, EventKind::blocked_j) != sense_field(q)) return not_met("the sense does not bring G to Q");
+  if (sense_towards(g, EventKind::blocked_j) != io::sense_field(q)) return not_met("the sense does not bring G to Q");
   Outcome o = met(reaches(*ev, EventKind::blocked_j), {{"PQ2", to_json(d2)}, {"delta12", to_json(r->delta12)},
                                                        {"oracle", event_json(*ev)}});
   o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
@@ -368,7 +362,7 @@ std::optional<ChainStart> chain_start(const json& q, std::string* why) {
   auto ev = event_of(q, why);
   if (!ev) return std::nullopt;
   Grip<Q> g = io::grip_from_query<Q>(q);
-  if (sense_towards(g, EventKind::blocked_j) != sense_field(q))
+  if (sense_towards(g, EventKind::blocked_j) != io::sense_field(q))
     return (*why = "the sense does not bring G to the finger on e_k", std::nullopt);
   return ChainStart{ev, g, std::size_t(l)};
 }

@@ -233,15 +233,8 @@ Outcome check_rest(const json& q) {
 
 // grip.force_closure: exact positive-span tests of frictionless wrenches.
 std::vector<Wrench<Q>> wrenches_of(const json& q) {
-  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
   std::vector<Wrench<Q>> w;
-  for (const auto& c : io::require_field(q, "contacts")) {
-    long long e = io::index_field(c, "edge");
-    poly.check_index(e, "edge");
-    Pt p = io::point_field<Q>(c, "point");
-    if (!poly.on_edge(static_cast<std::size_t>(e), p)) throw InputError(ErrorCode::not_on_edge, "contact off its edge");
-    w.push_back(contact_wrench(Contact<Q>{p, -poly.outward_normal(static_cast<std::size_t>(e))}));
-  }
+  for (const auto& c : io::contacts_field<Q>(q, io::polygon_field<Q>(q))) w.push_back(contact_wrench(c));
   return w;
 }
 
@@ -289,7 +282,7 @@ Outcome check_three_finger_grip_printed(const json& q) {
   auto st = tracking_state(g, k, pose);
   if (!in_unit_interval(st.s_M)) return not_met("the tracking foot M is off e_k");
   const auto& poly = g.polygon();
-  std::vector<Contact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
+  std::vector<PointContact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
                             {g.Q(), -pose.direction_to_plane(poly.outward_normal(g.j()))},
                             {st.M, -pose.direction_to_plane(poly.outward_normal(k))}};
   std::vector<Wrench<Q>> w;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "dexrot/field.hpp"
+#include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
 #include "dexrot/polygon.hpp"
 #include "dexrot/vec2.hpp"
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <optional>
 #include <boost/multiprecision/number.hpp>
 #include <cstddef>
 #include <string>
@@ -191,6 +193,73 @@ Grip<FT> grip_from_query(const nlohmann::json& query) {
     };
     throw InputError(e.code(), std::string(e.what()) + " at the reference pose (" + edge(i) + ", " + edge(j) + ")");
   }
+}
+
+// ---- contacts (force closure) ----
+
+/// object[name] of a nested object named `path`; parse error naming path.name.
+inline const nlohmann::json& require_member(const nlohmann::json& object, std::string_view path, std::string_view name) {
+  auto it = object.find(name);
+  if (it == object.end()) throw InputError(ErrorCode::parse, "missing field \"" + member_path(path, name) + "\"");
+  return *it;
+}
+
+/// {"edge": e, "point": [x, y]}: a finger on the closed edge e pushing along its inward normal.
+template <class FT>
+PointContact<FT> edge_contact(const nlohmann::json& c, const std::string& path, const std::optional<ConvexPolygon<FT>>& poly) {
+  const std::string edge_path = member_path(path, "edge");
+  if (!poly) throw_parse(edge_path, "an edge contact needs the query field \"polygon\"");
+  long long e = index_from_json(require_member(c, path, "edge"), edge_path);
+  poly->check_index(e, edge_path.c_str());
+  Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
+  auto edge = static_cast<std::size_t>(e);
+  if (!poly->on_edge(edge, point))
+    throw InputError(ErrorCode::not_on_edge, "field \"" + member_path(path, "point") + "\": " + point_text(point) +
+                                                 " is not on the closed edge e_" + std::to_string(e) + " from " +
+                                                 point_text(poly->vertex(edge)) + " to " +
+                                                 point_text(poly->vertex(edge + 1)));
+  return {point, -poly->outward_normal(edge)};
+}
+
+/// {"point": [x, y], "push": [dx, dy]}: a raw frictionless contact, push != 0.
+template <class FT>
+PointContact<FT> raw_contact(const nlohmann::json& c, const std::string& path) {
+  Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
+  Vec2<FT> push = point_from_json<FT>(require_member(c, path, "push"), member_path(path, "push"));
+  if (sign_of(push.x) == 0 && sign_of(push.y) == 0)
+    throw InputError(ErrorCode::degenerate, "field \"" + member_path(path, "push") + "\": the push direction is zero");
+  return {point, push};
+}
+
+template <class FT>
+PointContact<FT> contact_from_json(const nlohmann::json& c, const std::string& path, const std::optional<ConvexPolygon<FT>>& poly) {
+  if (!c.is_object())
+    throw_parse(path, "expected a contact {\"edge\": e, \"point\": [x, y]} or {\"point\": [x, y], \"push\": [dx, dy]}; got " +
+                          describe_type(c));
+  bool by_edge = c.contains("edge"), by_push = c.contains("push");
+  if (by_edge && by_push) throw_parse(path, "give either \"edge\" or \"push\", not both");
+  if (!by_edge && !by_push) throw_parse(path, "a contact needs \"edge\" (with the query's polygon) or \"push\"");
+  return by_edge ? edge_contact<FT>(c, path, poly) : raw_contact<FT>(c, path);
+}
+
+
+/// At most this many contacts in one query. The exact force-closure test costs
+/// O(k^3) big-number products: 16 contacts of 500-digit values take about 0.7 s
+/// with mpq and 40 s with the cpp backend; 32 take 9 s with mpq.
+inline constexpr std::size_t max_contacts = 16;
+
+/// The query's "contacts": edge contacts (need `poly`) or raw contacts.
+/// Codes: parse, too_large (> max_contacts), bad_index, not_on_edge, degenerate.
+template <class FT>
+std::vector<PointContact<FT>> contacts_field(const nlohmann::json& query, const std::optional<ConvexPolygon<FT>>& poly) {
+  const nlohmann::json& list = require_field(query, "contacts");
+  if (!list.is_array()) throw_parse("contacts", "expected an array of contacts; got " + describe_type(list));
+  if (list.size() > max_contacts)
+    throw InputError(ErrorCode::too_large, "field \"contacts\": " + std::to_string(list.size()) +
+                                               " contacts; the limit is " + std::to_string(max_contacts));
+  std::vector<PointContact<FT>> out;
+  for (std::size_t a = 0; a < list.size(); ++a) out.push_back(contact_from_json<FT>(list[a], element_path("contacts", a), poly));
+  return out;
 }
 
 }  // namespace dexrot::io

@@ -25,9 +25,13 @@
 //          end_contacts}] (points in the body frame).
 #pragma once
 
+#include "dexrot/events.hpp"
 #include "dexrot/io/oracle.hpp"
 
 namespace dexrot::io {
+
+/// The query's "sense": "ccw" or "cw" (anything else: parse).
+Sense sense_field(const nlohmann::json& query);
 
 Handler regions_handler();
 Handler reach_handler();

@@ -23,10 +23,6 @@ namespace dexrot::io {
 inline constexpr std::size_t max_line_bytes = std::size_t(1) << 20;
 /// Deeper nesting of JSON arrays/objects in one line gets too_large.
 inline constexpr std::size_t max_json_depth = 64;
-/// At most this many contacts in one force_closure query. The exact test costs
-/// O(k^3) big-number products: 16 contacts of 500-digit values take about 0.7 s
-/// with mpq and 40 s with the cpp backend; 32 take 9 s with mpq.
-inline constexpr std::size_t max_contacts = 16;
 
 /// The error code of a caught exception that is not an InputError: a bug.
 inline constexpr std::string_view internal_code = "internal";
