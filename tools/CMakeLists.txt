@@ -17,4 +17,8 @@ if(DEXROT_BUILD_TESTS)
   target_link_libraries(oracle_test PRIVATE dexrot::io GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
+  # regions, reach, decide, gait, containing_triangles through the oracle.
+  add_executable(ops_blocking_test io/ops_blocking_test.cpp)
+  target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
+  gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
 endif()

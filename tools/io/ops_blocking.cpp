@@ -28,10 +28,10 @@ json regions_op(const json& query) {
   auto r = blocking_regions(poly, index_field(query, "i"), index_field(query, "j"), index_field(query, "k"));
   if (!r) return {{"exists", false}};
   return {{"exists", true},
-          {"r1", {to_json(r->U1), to_json(r->U2)}},
-          {"r2", {to_json(r->V1), to_json(r->V2)}},
-          {"r3", {to_json(r->W1), to_json(r->W2)}},
-          {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}},
+          {"r1", json::array({to_json(r->U1), to_json(r->U2)})},
+          {"r2", json::array({to_json(r->V1), to_json(r->V2)})},
+          {"r3", json::array({to_json(r->W1), to_json(r->W2)})},
+          {"r2_params", json::array({to_json(r->r2.lo), to_json(r->r2.hi)})},
           {"delta12", to_json(r->delta12)},
           {"delta23", to_json(r->delta23)}};
 }

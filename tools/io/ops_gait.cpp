@@ -9,7 +9,9 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::size_t max_gait_steps = 4096;
+/// The answer repeats the running total at every step and exact angles grow
+/// by a few digits per step: 1024 steps keep an answer line to a few MB.
+constexpr std::size_t max_gait_steps = 1024;
 
 template <class FT>
 json angle_out(const AngleValue<FT>& a) {
@@ -25,11 +27,13 @@ AngleValue<FT> angle_in(const json& query) {
   long long turns = 0;
   if (a.contains("turns")) {
     const json& k = a["turns"];
-    if (!k.is_number_integer() || std::llabs(k.get<long long>()) > 1000)
-      throw InputError(ErrorCode::parse, "field \"angle.turns\": expected an integer in -1000..1000");
+    bool ok = k.is_number_unsigned() ? k.get<std::uint64_t>() <= 1000
+                                     : k.is_number_integer() && k.get<std::int64_t>() >= -1000 && k.get<std::int64_t>() <= 1000;
+    if (!ok) throw InputError(ErrorCode::parse, "field \"angle.turns\": expected an integer in -1000..1000");
     turns = k.get<long long>();
   }
   AngleValue<FT> v;
+  if (a.contains("t") && a.contains("z")) throw_parse("angle", "give \"t\" or \"z\", not both");
   if (a.contains("t")) {
     v = AngleValue<FT>::from_half_tangent(rational_from_json<FT>(a["t"], "angle.t"));
   } else if (a.contains("z")) {
@@ -67,6 +71,8 @@ json gait_op(const json& query) {
   std::size_t max_steps = 64;
   if (query.contains("max_steps")) {
     const json& m = query["max_steps"];
+    if (m.is_number_unsigned() && m.get<std::uint64_t>() > max_gait_steps)
+      throw InputError(ErrorCode::too_large, "field \"max_steps\": at most " + std::to_string(max_gait_steps));
     if (!m.is_number_integer() || m.get<long long>() < 1) throw_parse("max_steps", "expected a positive integer");
     if (m.get<long long>() > static_cast<long long>(max_gait_steps))
       throw InputError(ErrorCode::too_large, "field \"max_steps\": at most " + std::to_string(max_gait_steps));
@@ -89,6 +95,7 @@ json gait_op(const json& query) {
       j["total"] = angle_out(s.total);
     }
     if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
+    if (!s.partial && s.event.kind == EventKind::tie) j["tied"] = detail::tied_names(s.event);
     if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));
     steps.push_back(j);
   }

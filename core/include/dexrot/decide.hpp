@@ -46,12 +46,16 @@ std::array<FT, 2> sorted_range(const std::array<FT, 2>& r) {
   return r[1] < r[0] ? std::array<FT, 2>{r[1], r[0]} : r;
 }
 
-/// Delta_Omega of Lemma 5 as squared distances, or std::nullopt when empty.
+/// Delta_Omega of Lemma 5 as squared distances, or std::nullopt when it holds
+/// no positive distance. Distance 0 would put both fingers on the shared
+/// vertex of e_j and e_k (it is always in both ranges when the two edges are
+/// adjacent and their regions reach the vertex), where there is no grip: such
+/// a link would make every triangle "robust" through a degenerate grip.
 template <class FT>
 std::optional<std::array<FT, 2>> lemma5_overlap(const BlockingRegions<FT>& from, const BlockingRegions<FT>& to) {
   auto a = sorted_range(from.delta23), b = sorted_range(to.delta12);
   FT lo = a[0] < b[0] ? b[0] : a[0], hi = a[1] < b[1] ? a[1] : b[1];
-  if (hi < lo) return std::nullopt;
+  if (hi < lo || sign_of(hi) <= 0) return std::nullopt;
   return std::array<FT, 2>{lo, hi};
 }
 

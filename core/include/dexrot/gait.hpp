@@ -80,6 +80,15 @@ bool concurrent_at(const Grip<FT>& g, std::size_t k, const Pose<FT>& pose, const
   return force_lines_concurrent(g, k, pusher_body, pose);
 }
 
+template <class FT>
+std::string tied_names(const TrackingEvent<FT>& ev) {
+  std::string s;
+  for (const auto& c : ev.events)
+    s += (s.empty() ? "" : ", ") + (c.kind == EventKind::leaves ? "leaves " + std::string(contact_name(c.contact))
+                                                                 : std::string(event_name(c.kind)));
+  return s;
+}
+
 /// The rational rotation of direction z, if |z| is rational.
 template <class FT>
 std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
@@ -115,6 +124,11 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
       return out;
     }
     const std::size_t a = edges[0], b = edges[1], c = edges[2];
+    if (s > 0 && poly.edges_parallel(a, b)) {
+      out.reason = "step " + std::to_string(s) + ": the fixed edges e_" + std::to_string(a) + " and e_" +
+                   std::to_string(b) + " are parallel (no grip centre)";
+      return out;
+    }
     Grip<FT> g(poly, static_cast<long long>(a), static_cast<long long>(b), P, Q);
     GaitStep<FT> step;
     step.free_finger = free_finger;
@@ -160,7 +174,9 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
       out.reason = "step " + std::to_string(s) + ": " +
                    (ev.kind == EventKind::leaves
                         ? "contact " + std::string(contact_name(ev.contact)) + " leaves its edge before the body is blocked"
-                        : std::string("G reaches the first fixed finger (blocked_i) instead of the second"));
+                        : ev.kind == EventKind::tie
+                              ? "several events at once (" + detail::tied_names(ev) + ") without G reaching the second fixed finger"
+                              : std::string("G reaches the first fixed finger (blocked_i) instead of the second"));
       return out;
     }
     step.rotation = *ev.angle;
