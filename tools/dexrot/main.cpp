@@ -1,13 +1,18 @@
-// dexrot - command line front end: the oracle, the claim verifier.
+// dexrot - command line front end: the oracle, the claim verifier, the drawings.
+#include "draw.hpp"
 #include "verify.hpp"
 
+#include "dexrot/field.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/support/claims.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <string>
 
 namespace {
 
@@ -52,6 +57,18 @@ int main(int argc, char** argv) {
 
   auto* list = app.add_subcommand("claims", "List the claims with their readings and statements.");
 
+  std::string draw_in, draw_out;
+  auto* draw = app.add_subcommand(
+      "draw",
+      "Draw one query or corpus entry as SVG: reads one JSON object (an oracle query such as {\"op\":\"track\",...},\n"
+      "or a corpus entry with an \"input\" field, e.g. corpus/counterexamples/L3.blocking/first_blocked.json) from\n"
+      "FILE or stdin and writes the picture to stdout or -o. Ops: motion, track, reach, regions, containing_triangles,\n"
+      "gait, decide, force_closure. Values in the picture are exact; only SVG coordinates are rounded, to draw.\n"
+      "Bad input: 'dexrot draw: <code>: <message>' (the oracle's error) on stderr, exit code 2.\n"
+      "Example: dexrot draw corpus/counterexamples/L4.reach/towards_Q.json -o towards_Q.svg");
+  draw->add_option("FILE", draw_in, "JSON file (default: stdin)");
+  draw->add_option("-o,--output", draw_out, "write the SVG here (default: stdout)");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*oracle) {
@@ -62,6 +79,40 @@ int main(int argc, char** argv) {
   if (*verify) {
     vo.progress = !quiet;
     return dexrot::tool::run_verify(vo);
+  }
+  if (*draw) {
+    std::string text;
+    if (draw_in.empty() || draw_in == "-") {
+      text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    } else {
+      std::ifstream in(draw_in, std::ios::binary);
+      if (!in) {
+        std::cerr << "dexrot draw: cannot read " << draw_in << "\n";
+        return 2;
+      }
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    std::string svg;
+    try {
+      svg = dexrot::tool::draw_svg_text(text);
+    } catch (const dexrot::InputError& e) {
+      std::cerr << "dexrot draw: " << dexrot::code_name(e.code()) << ": " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "dexrot draw: internal: " << e.what() << "\n";
+      return 1;
+    }
+    if (draw_out.empty()) {
+      std::cout << svg;
+      return std::cout ? 0 : 1;
+    }
+    std::ofstream out(draw_out, std::ios::binary);
+    out << svg;
+    if (!out) {
+      std::cerr << "dexrot draw: cannot write " << draw_out << "\n";
+      return 1;
+    }
+    return 0;
   }
   if (*list) {
     for (const auto& c : dexrot::support::all_claims())

@@ -1,5 +1,7 @@
 #include "verify.hpp"
 
+#include "draw.hpp"
+
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/support/shrink.hpp"
@@ -43,7 +45,7 @@ std::uint64_t case_seed(std::uint64_t seed, const Claim& claim, std::size_t inde
 }
 
 struct Row {
-  const Claim* claim;
+  const Claim* claim = nullptr;
   support::Tally tally;
   std::string verdict;
   std::string counterexample;  ///< corpus path, when written
@@ -139,7 +141,8 @@ int run_verify(const VerifyOptions& opts) {
   const bool tty = isatty(fileno(stderr));
   for (std::size_t n = 0; n < selected.size(); ++n) {
     const Claim& claim = *selected[n];
-    Row row{&claim, {}, "", "", "", 0};
+    Row row;
+    row.claim = &claim;
     auto start = std::chrono::steady_clock::now();
     // The first few failures; each is shrunk and the smallest result is kept.
     std::vector<std::pair<support::Choices, std::size_t>> failures;
@@ -202,6 +205,22 @@ int run_verify(const VerifyOptions& opts) {
   std::cout << md.str();
   if (!opts.report_dir.empty()) {
     std::filesystem::create_directories(opts.report_dir);
+    // A picture of every counterexample written (dexrot draw).
+    std::ostringstream figures;
+    for (auto& r : rows) {
+      if (r.counterexample.empty()) continue;
+      std::ifstream in(r.counterexample);
+      auto rel = std::filesystem::path("figures") / r.claim->id / (slug(r.claim->reading) + ".svg");
+      try {
+        std::string svg = draw_svg(json::parse(in));
+        std::filesystem::create_directories((std::filesystem::path(opts.report_dir) / rel).parent_path());
+        std::ofstream(std::filesystem::path(opts.report_dir) / rel) << svg;
+        figures << "- " << r.claim->label() << ": [" << rel.string() << "](" << rel.string() << ")\n";
+      } catch (const std::exception& e) {
+        figures << "- " << r.claim->label() << ": no figure (" << e.what() << ")\n";
+      }
+    }
+    if (!figures.str().empty()) md << "\n## Counterexamples, drawn\n\n" << figures.str();
     std::ofstream(std::filesystem::path(opts.report_dir) / "report.md")
         << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n" << md.str();
     std::ofstream(std::filesystem::path(opts.report_dir) / "report.json") << report.dump(2) << '\n';

@@ -52,8 +52,11 @@ json finger_json(const GaitFinger<FT>& f) {
   return {{"finger", f.finger}, {"edge", f.edge}, {"point", to_json(f.point)}};
 }
 
+}  // namespace
+
 template <class FT>
-json gait_op(const json& query) {
+GaitRequest<FT> gait_request(const json& query) {
+
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
   const json& e = require_field(query, "edges");
   if (!e.is_array() || e.size() != 3) throw_parse("edges", "expected three edge indices [a, b, c]");
@@ -78,9 +81,20 @@ json gait_op(const json& query) {
       throw InputError(ErrorCode::too_large, "field \"max_steps\": at most " + std::to_string(max_gait_steps));
     max_steps = static_cast<std::size_t>(m.get<long long>());
   }
+  return {std::move(poly), edges, point_field<FT>(query, "P"), point_field<FT>(query, "Q"), angle_in<FT>(query), mode,
+          max_steps};
+}
+
+template GaitRequest<Rational> gait_request<Rational>(const json&);
+template GaitRequest<CppRational> gait_request<CppRational>(const json&);
+
+namespace {
+
+template <class FT>
+json gait_op(const json& query) {
   // The fixed fingers are validated by the core (Grip): on their edges, edges not parallel.
-  GaitResult<FT> r = run_gait(poly, edges, point_field<FT>(query, "P"), point_field<FT>(query, "Q"),
-                              angle_in<FT>(query), mode, max_steps);
+  GaitRequest<FT> q = gait_request<FT>(query);
+  GaitResult<FT> r = run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps);
   json steps = json::array();
   for (const auto& s : r.steps) {
     json j = {{"free", s.free_finger},

@@ -26,6 +26,7 @@
 #pragma once
 
 #include "dexrot/events.hpp"
+#include "dexrot/gait.hpp"
 #include "dexrot/io/oracle.hpp"
 
 namespace dexrot::io {
@@ -37,5 +38,18 @@ Handler regions_handler();
 Handler reach_handler();
 Handler decide_handler();
 Handler gait_handler();  // ops_gait.cpp
+
+/// The fields of a gait query, validated (ops_gait.cpp; FT = Rational or CppRational).
+template <class FT>
+struct GaitRequest {
+  ConvexPolygon<FT> poly;
+  std::array<std::size_t, 3> edges;
+  Point2<FT> P, Q;
+  AngleValue<FT> angle;
+  GaitMode mode;
+  std::size_t max_steps;
+};
+template <class FT>
+GaitRequest<FT> gait_request(const nlohmann::json& query);
 
 }  // namespace dexrot::io

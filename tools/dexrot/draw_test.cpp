@@ -1,0 +1,280 @@
+// draw_test.cpp - `dexrot draw`: the SVG is well formed and shows the expected
+// labels and exact values for each op and for every corpus entry; bad input
+// gets the oracle's error code and message.
+#include "draw.hpp"
+
+#include "dexrot/field.hpp"
+#include "dexrot/io/oracle.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using nlohmann::json;
+using dexrot::tool::draw_svg;
+using dexrot::tool::draw_svg_text;
+
+/// Tags balance (a minimal XML check: every element closed in order, no stray '<' or '&').
+::testing::AssertionResult well_formed(const std::string& svg) {
+  if (svg.rfind("<svg", 0) != 0) return ::testing::AssertionFailure() << "does not start with <svg";
+  std::string trimmed = svg.substr(0, svg.find_last_not_of(" \n") + 1);
+  if (trimmed.size() < 6 || trimmed.compare(trimmed.size() - 6, 6, "</svg>") != 0)
+    return ::testing::AssertionFailure() << "does not end with </svg>";
+  std::vector<std::string> stack;
+  std::size_t pos = 0;
+  while ((pos = svg.find('<', pos)) != std::string::npos) {
+    if (svg.compare(pos, 4, "<!--") == 0) {
+      pos = svg.find("-->", pos);
+      if (pos == std::string::npos) return ::testing::AssertionFailure() << "unclosed comment";
+      continue;
+    }
+    std::size_t end = svg.find('>', pos);
+    if (end == std::string::npos) return ::testing::AssertionFailure() << "unclosed tag at " << pos;
+    std::string tag = svg.substr(pos + 1, end - pos - 1);
+    if (tag.find('<') != std::string::npos) return ::testing::AssertionFailure() << "'<' inside a tag at " << pos;
+    if (tag.empty()) return ::testing::AssertionFailure() << "empty tag";
+    if (tag[0] == '/') {
+      std::string name = tag.substr(1);
+      if (stack.empty() || stack.back() != name)
+        return ::testing::AssertionFailure() << "</" << name << "> does not close <" << (stack.empty() ? "" : stack.back()) << ">";
+      stack.pop_back();
+    } else if (tag.back() != '/') {
+      stack.push_back(tag.substr(0, tag.find_first_of(" \n\t")));
+    }
+    pos = end + 1;
+  }
+  if (!stack.empty()) return ::testing::AssertionFailure() << "<" << stack.back() << "> never closed";
+  for (std::size_t a = svg.find('&'); a != std::string::npos; a = svg.find('&', a + 1)) {
+    std::string ent = svg.substr(a, 6);
+    if (ent.rfind("&amp;", 0) && ent.rfind("&lt;", 0) && ent.rfind("&gt;", 0) && ent.rfind("&quot;", 0))
+      return ::testing::AssertionFailure() << "unescaped & at " << a;
+  }
+  if (svg.find("nan") != std::string::npos && svg.find(">nan") != std::string::npos)
+    return ::testing::AssertionFailure() << "nan in the output";
+  return ::testing::AssertionSuccess();
+}
+
+bool has(const std::string& svg, const std::string& text) { return svg.find(text) != std::string::npos; }
+
+const json triangle = json::parse(R"([[0,0],[4,0],[1,3]])");
+
+TEST(Draw, MotionShowsGripCentreCircleAndExactValues) {
+  json q = {{"op", "motion"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "G = (292/507, 172/169)")) << "the README's example G";
+  EXPECT_TRUE(has(svg, "X = (215/507, -365/1521)"));
+  EXPECT_TRUE(has(svg, "P and Q on the circle with diameter XG (exact check): yes"));
+  EXPECT_TRUE(has(svg, "<circle class=\"circle\""));
+  EXPECT_TRUE(has(svg, "class=\"moved\""));
+  EXPECT_TRUE(has(svg, ">e0<") && has(svg, ">v2<"));
+  EXPECT_TRUE(has(svg, "Legend"));
+}
+
+TEST(Draw, TrackShowsTrackingFingerAndD) {
+  json q = {{"op", "track"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"k", 1},
+            {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}, {"id", 7}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "G = (292/507, 172/169)"));
+  EXPECT_TRUE(has(svg, ">M<") || has(svg, " M<") || has(svg, ">M "));
+  EXPECT_TRUE(has(svg, "D on the circle: yes"));
+  EXPECT_TRUE(has(svg, "h2 = "));
+  EXPECT_TRUE(has(svg, "(id 7)"));
+}
+
+TEST(Draw, ReachNamesTheEvent) {
+  // G reaches Q (blocked_j) at a rational pose (|z|^2 a rational square).
+  json q = {{"op", "reach"}, {"polygon", {{0, 0}, {4, 0}, {0, 3}}}, {"i", 2}, {"j", 1}, {"k", 0},
+            {"P", {"0", "3/2"}}, {"Q", {"1", "9/4"}}, {"sense", "ccw"}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "blocked_j: G reaches Q"));
+  EXPECT_TRUE(has(svg, "event pose: rational (blocked_pose), drawn exactly"));
+  EXPECT_TRUE(has(svg, "class=\"sense\""));
+  // L3.blocking/first_blocked: contact P leaves first (a surd pose, drawn approximately).
+  json l = {{"op", "reach"}, {"polygon", {{0, 0}, {2, 0}, {3, 1}}}, {"i", 0}, {"j", 2}, {"k", 1},
+            {"P", {1, 0}}, {"Q", {"3/2", "1/2"}}, {"sense", "cw"}};
+  svg = draw_svg(l);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "leaves: contact P leaves e0 at v1"));
+  EXPECT_TRUE(has(svg, "event pose: rational, drawn exactly")) << "t = -1/3 is rational";
+  // L4.reach/towards_Q: blocked_i at an irrational pose (t = -1 + sqrt(2)).
+  json s = {{"op", "reach"}, {"polygon", json::parse(R"([[0,1],[0,0],[1,1]])")}, {"i", 1}, {"j", 0}, {"k", 2},
+            {"P", {"1/2", "1/2"}}, {"Q", {0, 0}}, {"sense", "ccw"}};
+  svg = draw_svg(s);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "blocked_i: G reaches P"));
+  EXPECT_TRUE(has(svg, "t = tan(theta/2) = -1 + sqrt(2)"));
+  EXPECT_TRUE(has(svg, "R' = (1 - 1/2*sqrt(2), 1/2*sqrt(2))"));
+  EXPECT_TRUE(has(svg, "decimal approximation"));
+}
+
+TEST(Draw, RegionsShowsR1R2R3AndPerpendiculars) {
+  json q = {{"op", "regions"}, {"polygon", json::parse("[[0,0],[6,0],[5,4],[1,4]]")}, {"i", 2}, {"j", 0}, {"k", 1}};
+  ASSERT_TRUE(dexrot::io::answer(q).value("exists", false));
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  for (const char* label : {">U1<", ">U2<", ">V1<", ">V2<", ">W1<", ">W2<", "class=\"r1\"", "class=\"r2\"",
+                            "class=\"r3\"", "class=\"perp\""})
+    EXPECT_TRUE(has(svg, label)) << label;
+  EXPECT_TRUE(has(svg, "V1 = (1, 0)   V2 = (5, 0)"));
+  EXPECT_TRUE(has(svg, "W1 = (97/17, 20/17)   W2 = (101/17, 4/17)"));
+  EXPECT_TRUE(has(svg, "delta23 = [|V1W1|^2, |V2W2|^2] = [400/17, 16/17]"));
+  // A triple without regions is drawn too.
+  json none = {{"op", "regions"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {"i", 0}, {"j", 1}, {"k", 2}};
+  if (!dexrot::io::answer(none).value("exists", true)) EXPECT_TRUE(has(draw_svg(none), "exists: false"));
+}
+
+TEST(Draw, ContainingTrianglesDrawsEachTriangle) {
+  json q = {{"op", "containing_triangles"}, {"polygon", {{0, 0}, {4, 0}, {5, 2}, {2, 4}, {-1, 2}}}};
+  json ans = dexrot::io::answer(q);
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  std::size_t count = ans["count"].get<std::size_t>();
+  ASSERT_GT(count, 0u);
+  for (std::size_t a = 0; a < count; ++a) EXPECT_TRUE(has(svg, "T" + std::to_string(a) + " edges")) << a;
+  EXPECT_TRUE(has(svg, "class=\"tri c0\""));
+}
+
+TEST(Draw, GaitDrawsStepsWithFingers) {
+  json q = {{"op", "gait"}, {"polygon", json::parse(R"([["-3", "-1"], ["5/3", "-1"], ["1/3", "3/2"]])")}, {"edges", {2, 0, 1}},
+            {"P", json::parse(R"(["-13/6", "-3/8"])")}, {"Q", json::parse(R"(["-13/6", "-1"])")},
+            {"angle", json::parse(R"({"z": ["0", "-2"], "turns": -1})")},
+            {"mode", "robust"}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "step 0:"));
+  EXPECT_TRUE(has(svg, ">f1") || has(svg, " f1<") || has(svg, "f1 = "));
+  EXPECT_TRUE(has(svg, "reached: no"));
+  EXPECT_TRUE(has(svg, "blocked_j"));
+}
+
+TEST(Draw, DecidePrintsTheCycle) {
+  json q = {{"op", "decide"}, {"polygon", json::parse(R"([["-1", "0"], ["1", "-4"], ["4", "-2"], ["0", "0"]])")}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "robust: true"));
+  EXPECT_TRUE(has(svg, "cycle: ("));
+}
+
+TEST(Draw, ForceClosureDrawsContacts) {
+  json q = {{"op", "force_closure"}, {"polygon", triangle},
+            {"contacts", {{{"edge", 0}, {"point", {2, 0}}}, {{"edge", 1}, {"point", {"5/2", "3/2"}}},
+                          {{"edge", 2}, {"point", {"1/2", "3/2"}}}}}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "force closure: no"));
+}
+
+TEST(Draw, EveryCorpusEntry) {
+  namespace fs = std::filesystem;
+  std::size_t files = 0;
+  for (const auto& f : fs::recursive_directory_iterator(fs::path(DEXROT_CORPUS_DIR) / "counterexamples")) {
+    if (!f.is_regular_file() || f.path().extension() != ".json") continue;
+    ++files;
+    SCOPED_TRACE(f.path().string());
+    std::ifstream in(f.path());
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    json entry = json::parse(text);
+    std::string svg;
+    ASSERT_NO_THROW(svg = draw_svg_text(text));
+    EXPECT_TRUE(well_formed(svg));
+    EXPECT_TRUE(has(svg, entry["claim"].get<std::string>() + " [" + entry["reading"].get<std::string>() + "]"));
+    const std::string op = entry["input"]["op"].get<std::string>();
+    if (op == "motion" || op == "track") EXPECT_TRUE(has(svg, "G = ("));
+    if (op == "reach") {
+      // The event the oracle recorded in the witness is named in the picture.
+      std::string event = entry["witness"]["oracle"]["event"].get<std::string>();
+      EXPECT_TRUE(has(svg, event + ":")) << event;
+    }
+    if (op == "gait") EXPECT_TRUE(has(svg, "step 0"));
+  }
+  EXPECT_GT(files, 0u) << "no corpus files under " << DEXROT_CORPUS_DIR;
+}
+
+/// The InputError code and message of draw_svg(q), which must equal the oracle's.
+void expect_oracle_error(const json& q, const std::string& code) {
+  SCOPED_TRACE(q.dump());
+  json ans = dexrot::io::answer(q);
+  ASSERT_EQ(dexrot::io::error_code_of(ans), code);
+  try {
+    draw_svg(q);
+    ADD_FAILURE() << "no error";
+  } catch (const dexrot::InputError& e) {
+    EXPECT_EQ(std::string(dexrot::code_name(e.code())), code);
+    EXPECT_EQ(std::string(e.what()), ans["error"]["message"].get<std::string>());
+  }
+}
+
+TEST(Draw, BadInputGetsTheOraclesError) {
+  json base = {{"op", "motion"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}};
+  json q = base;
+  q["polygon"] = {{0, 0}, {1, 3}, {4, 0}};
+  expect_oracle_error(q, "not_ccw");
+  q = base;
+  q["polygon"] = {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}};
+  expect_oracle_error(q, "not_convex");
+  q = base;
+  q["P"] = {5, 5};
+  expect_oracle_error(q, "not_on_edge");
+  q = base;
+  q.erase("t");
+  expect_oracle_error(q, "parse");
+  q = base;
+  q["t"] = 0.5;
+  expect_oracle_error(q, "parse");
+  q = base;
+  q["i"] = 9;
+  expect_oracle_error(q, "bad_index");
+  q = base;
+  q["op"] = "frobnicate";
+  expect_oracle_error(q, "unsupported");
+  expect_oracle_error(json::array({1, 2}), "parse");
+  json r = {{"op", "reach"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"k", 1},
+            {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"sense", "sideways"}};
+  expect_oracle_error(r, "parse");
+  json g = {{"op", "gait"}, {"polygon", triangle}, {"edges", {0, 1}}, {"P", {2, 0}}, {"Q", {"5/2", "3/2"}},
+            {"angle", {{"t", "1"}}}};
+  expect_oracle_error(g, "parse");
+  // A corpus entry whose input is bad: the input's error.
+  json entry = {{"claim", "X"}, {"reading", "y"}, {"input", q}};
+  try {
+    draw_svg(entry);
+    ADD_FAILURE() << "no error";
+  } catch (const dexrot::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::ErrorCode::unsupported);
+  }
+}
+
+TEST(Draw, MalformedJsonAndPictureLessOps) {
+  try {
+    draw_svg_text("{\"op\": ");
+    ADD_FAILURE() << "no error";
+  } catch (const dexrot::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::ErrorCode::parse);
+    EXPECT_EQ(std::string(e.what()).rfind("malformed JSON: ", 0), 0u) << e.what();
+  }
+  try {
+    draw_svg(json{{"op", "ops"}});
+    ADD_FAILURE() << "no error";
+  } catch (const dexrot::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::ErrorCode::unsupported);
+  }
+}
+
+TEST(Draw, StatementIsEscaped) {
+  json entry = {{"claim", "L3.blocking"}, {"reading", "r"}, {"statement", "|PQ| < h_B & more"},
+                {"input", {{"op", "decide"}, {"polygon", triangle}}}};
+  std::string svg = draw_svg(entry);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "|PQ| &lt; h_B &amp; more"));
+}
+
+}  // namespace
