@@ -32,6 +32,7 @@ std::string found(const Claim& c) {
       "L3.blocking [towards_target_acute]",
       "L3.blocking [first_blocked]",
       "L4.reach [towards_Q]",
+      "L4.reach [any_blocked]",
       "T.n_bound [ccw_first_rule]",
       "S2.3.containing_triangle [printed]",
       "S2.3.containing_triangle [more_edges_more_triangles]",

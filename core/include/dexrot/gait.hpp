@@ -185,6 +185,10 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
     out.total = out.total + step.rotation;
     step.total = out.total;
     std::optional<Pose<FT>> end = blocked_pose(g, ev);
+    if (!end && compare(turned, goal) >= 0) {  // reached; the end pose is irrational but not needed
+      out.steps.push_back(step);
+      break;
+    }
     if (!end) {
       out.steps.push_back(step);
       out.reason = "step " + std::to_string(s) +
@@ -196,6 +200,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
     step.end_contacts = std::array<Point2<FT>, 3>{Pb, Qb, Rb};
     step.equilibrium_end = detail::concurrent_at(g, c, *end, Rb);
     out.steps.push_back(step);
+    if (compare(turned, goal) >= 0) break;  // reached: no hand-over needed
     // Reassign: f_{s+1} released, the free finger pushes; the triple turns.
     edges = {b, c, a};
     P = Qb;

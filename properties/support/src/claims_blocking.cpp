@@ -181,14 +181,19 @@ Outcome check_distances(const json& q) {
 //                   not pass the other finger first): then no contact leaves
 //                   before it;
 //  towards_target_acute, first_blocked_acute  the same on triangles with three
-//                   acute angles.
-enum class L3Reading { printed_literal, towards_target, towards_target_acute, first_blocked, first_blocked_acute };
+//                   acute angles;
+//  acute_any_blocked  acute triangle, moving towards the target with |PQ|
+//                   below its height: the body reaches SOME blocked
+//                   configuration (at the target or at the other finger)
+//                   before a contact leaves - the lemma's printed conclusion.
+enum class L3Reading { printed_literal, towards_target, towards_target_acute, acute_any_blocked, first_blocked, first_blocked_acute };
 
 /// Triangle ABC (e0 = AB, e1 = BC, e2 = CA) with angle A acute; P strictly
 /// inside AB, Q strictly inside CA, tracking on BC. The sense is random for
 /// the literal reading, else the one that brings G to the target (P or Q).
 json l3_query(Source& src, L3Reading reading) {
-  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute;
+  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute ||
+               reading == L3Reading::acute_any_blocked;
   std::vector<Pt> tri = gen_triangle(src, AngleKind::acute, acute ? AngleKind::acute : AngleKind::any,
                                      acute ? AngleKind::acute : AngleKind::any);
   ConvexPolygon<Q> poly(tri);
@@ -219,7 +224,8 @@ Outcome check_l3(const json& q, L3Reading reading) {
   const Pt &A = poly.vertex(0), &B = poly.vertex(1), &C = poly.vertex(2);
   AngleKind kA = angle_kind(C, A, B), kB = angle_kind(A, B, C), kC = angle_kind(B, C, A);
   if (kA != AngleKind::acute) return not_met("angle A is not acute");
-  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute;
+  bool acute = reading == L3Reading::first_blocked_acute || reading == L3Reading::towards_target_acute ||
+               reading == L3Reading::acute_any_blocked;
   if (acute && (kB != AngleKind::acute || kC != AngleKind::acute))
     return not_met("the triangle is not acute");
   Q sP = poly.edge_parameter(0, g.P()), sQ = poly.edge_parameter(2, g.Q());
@@ -233,8 +239,8 @@ Outcome check_l3(const json& q, L3Reading reading) {
                {"angles", {angle_kind_name(kA), angle_kind_name(kB), angle_kind_name(kC)}}};
   std::vector<std::string> tags = {std::string("B ") + angle_kind_name(kB), std::string("C ") + angle_kind_name(kC)};
   EventKind want = EventKind::blocked_i;
-  bool any_blocked = reading == L3Reading::printed_literal;
-  if (any_blocked) {
+  bool any_blocked = reading == L3Reading::printed_literal || reading == L3Reading::acute_any_blocked;
+  if (reading == L3Reading::printed_literal) {
     if (!(sense == Sense::cw ? PQ2 < hB2 : PQ2 < hC2)) return not_met("height condition of the sense not met");
   } else {
     bool to_P = io::require_field(q, "target") == "P";
@@ -283,7 +289,7 @@ json l4_query(Source& src) {
   return q;
 }
 
-Outcome check_l4(const json& q) {
+Outcome check_l4(const json& q, bool any_blocked) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
   long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
   auto r = blocking_regions(poly, i, j, k);
@@ -296,7 +302,8 @@ Outcome check_l4(const json& q) {
   if (!ev) return not_met(why);
   Grip<Q> g = io::grip_from_query<Q>(q);
   if (sense_towards(g, EventKind::blocked_j) != io::sense_field(q)) return not_met("the sense does not bring G to Q");
-  Outcome o = met(reaches(*ev, EventKind::blocked_j), {{"PQ2", to_json(d2)}, {"delta12", to_json(r->delta12)},
+  bool blocked = reaches(*ev, EventKind::blocked_j) || (any_blocked && reaches(*ev, EventKind::blocked_i));
+  Outcome o = met(blocked, {{"PQ2", to_json(d2)}, {"delta12", to_json(r->delta12)},
                                                        {"oracle", event_json(*ev)}});
   o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
@@ -459,6 +466,11 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"L3.blocking", "towards_target_acute", "towards_target, for triangles with three acute angles",
                "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::towards_target_acute); },
                [](const json& q) { return check_l3(q, L3Reading::towards_target_acute); }, {"target P", "target Q"}});
+  c.push_back({"L3.blocking", "acute_any_blocked",
+               "acute triangle, moving in the sense that brings G to P (Q) with |PQ| < h_B (h_C): the body reaches a "
+               "blocked configuration (at either finger) before a contact leaves",
+               "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::acute_any_blocked); },
+               [](const json& q) { return check_l3(q, L3Reading::acute_any_blocked); }, {"target P", "target Q"}});
   c.push_back({"L3.blocking", "first_blocked",
                "as towards_target, where the target configuration is the first blocked configuration of the motion: "
                "no contact leaves before it",
@@ -470,7 +482,10 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"L4.reach", "towards_Q",
                "|PQ| in Delta_{r1,r2}, contacts on their edges, moving in the sense that brings G to Q: G reaches Q "
                "before a contact leaves",
-               "reach", E::to_find_out, l4_query, check_l4});
+               "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, false); }});
+  c.push_back({"L4.reach", "any_blocked",
+               "as towards_Q, but reaching either blocked configuration (G at Q or at P) before a contact leaves counts",
+               "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, true); }});
   c.push_back({"L5.chain", "towards_next",
                "from the blocked configuration of (i,j,k) with |VW| in Delta_Omega, fixing V, W and tracking on e_l "
                "reaches the blocked configuration of (j,k,l)",
