@@ -1,1 +1,86 @@
-# fuzz harnesses
+# Fuzz harnesses (fuzz/README.md). One body, two shapes:
+#  - DEXROT_FUZZ=ON (preset `fuzz`, OSS-Fuzz): each harness is a libFuzzer
+#    binary fuzz/fuzz_<harness>, linked with DEXROT_FUZZ_ENGINE (empty:
+#    -fsanitize=fuzzer; OSS-Fuzz passes $LIB_FUZZING_ENGINE unchanged);
+#    target `dexrot_fuzzers` builds them all.
+#  - otherwise, with tests: the same source linked with replay_main.cpp is a
+#    ctest test fuzz_replay.<harness> replaying corpus/fuzz/<harness>/; plus
+#    the float corpus replay, float_foil (writes corpus/counterexamples/float.*)
+#    and the corpus regeneration check.
+set(DEXROT_FUZZ_HARNESSES
+    oracle_lines      # the JSON Lines front end on any bytes
+    claims_lemmas     # L1, C1.1, L2, C2.1 (corrected, rest), force closure k3/k4
+    claims_events     # D1, D2, L3 first_blocked_acute / acute_any_blocked, L5, T.step_angle
+    claims_polygon    # S2.3 corrected / not fewer, T.n_bound cycle_length
+    claims_gait       # A.four_finger_gait failure_explained
+    backend_diff      # mpq_rational against cpp_rational, every op
+    float_diff        # exact against plain double (float_model.hpp)
+)
+
+if(NOT TARGET dexrot::support)
+  return()  # neither tools, tests nor fuzzing: nothing here is built
+endif()
+
+# What the harnesses share (bytes -> instances, findings, the double foil).
+add_library(dexrot_fuzz_support STATIC harness.cpp float_model.cpp)
+target_include_directories(dexrot_fuzz_support PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/third_party)  # FuzzedDataProvider.h (LLVM), also for g++ builds
+target_link_libraries(dexrot_fuzz_support PUBLIC dexrot::support dexrot::io)
+
+if(DEXROT_FUZZ)
+  if(DEXROT_FUZZ_ENGINE STREQUAL "")
+    set(engine -fsanitize=fuzzer)
+    # Coverage for the engine in the libraries the harnesses drive (OSS-Fuzz
+    # puts -fsanitize=fuzzer-no-link into CXXFLAGS itself). The harnesses and
+    # libraries get the sanitizers from CMAKE_CXX_FLAGS (preset `fuzz`).
+    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support)
+      target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
+  else()
+    separate_arguments(engine UNIX_COMMAND "${DEXROT_FUZZ_ENGINE}")
+  endif()
+  add_custom_target(dexrot_fuzzers)
+  foreach(h IN LISTS DEXROT_FUZZ_HARNESSES)
+    add_executable(fuzz_${h} ${h}.cpp)
+    target_link_libraries(fuzz_${h} PRIVATE dexrot_fuzz_support ${engine})
+    add_dependencies(dexrot_fuzzers fuzz_${h})
+  endforeach()
+  add_executable(fuzz_seed_queries seed_queries.cpp)
+  target_link_libraries(fuzz_seed_queries PRIVATE dexrot::support)
+  add_dependencies(dexrot_fuzzers fuzz_seed_queries)
+  return()
+endif()
+
+# float_foil: the deterministic writer of corpus/counterexamples/float.*.
+add_executable(float_foil float_foil.cpp)
+target_link_libraries(float_foil PRIVATE dexrot_fuzz_support)
+
+if(NOT DEXROT_BUILD_TESTS)
+  return()
+endif()
+
+add_library(dexrot_fuzz_replay_main STATIC replay_main.cpp)
+foreach(h IN LISTS DEXROT_FUZZ_HARNESSES)
+  add_executable(fuzz_${h} ${h}.cpp)
+  target_link_libraries(fuzz_${h} PRIVATE dexrot_fuzz_support dexrot_fuzz_replay_main)
+  add_test(NAME fuzz_replay.${h} COMMAND fuzz_${h} ${PROJECT_SOURCE_DIR}/corpus/fuzz/${h})
+  set_tests_properties(fuzz_replay.${h} PROPERTIES TIMEOUT 300 LABELS fuzz)
+endforeach()
+add_executable(fuzz_seed_queries seed_queries.cpp)
+target_link_libraries(fuzz_seed_queries PRIVATE dexrot::support)
+
+add_executable(float_replay_test float_replay_test.cpp)
+target_link_libraries(float_replay_test PRIVATE dexrot_fuzz_support GTest::gtest_main)
+target_compile_definitions(float_replay_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
+include(GoogleTest)
+gtest_discover_tests(float_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
+
+# Regenerating the counterexample corpus (dexrot verify + float_foil) into a
+# temporary folder gives the committed files, byte for byte.
+if(TARGET dexrot)
+  add_test(NAME corpus_regeneration_clean
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tools/regen-corpus.sh --check
+                   --dexrot $<TARGET_FILE:dexrot> --float-foil $<TARGET_FILE:float_foil>)
+  set_tests_properties(corpus_regeneration_clean PROPERTIES TIMEOUT 600 LABELS corpus)
+endif()

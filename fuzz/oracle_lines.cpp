@@ -1,0 +1,102 @@
+// oracle_lines - the oracle's JSON Lines front end on arbitrary bytes.
+//
+// The input is a JSON Lines stream, answered by io::run_oracle exactly as
+// `dexrot oracle` answers stdin. Findings (abort):
+//  - not exactly one answer line per input line (a final line without '\n'
+//    counts; a trailing '\r' is dropped);
+//  - an answer line that is not one compact JSON object;
+//  - an answer that is not well-typed (harness.cpp: answer_problem): an error
+//    object without a known code and a message, an `internal` error (an
+//    exception other than InputError: a bug), a successful answer missing a
+//    field of its op or with a field of the wrong type (rationals must be
+//    canonical "p/q" text);
+//  - a query object whose "id" (or string "op") is not echoed.
+// Crashes, hangs (-timeout), leaks and sanitizer reports are found by the
+// engine. Dictionary: oracle_lines.dict (ops, fields, values, JSON tokens).
+#include "harness.hpp"
+
+#include "dexrot/io/oracle.hpp"
+
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+using dexrot::fuzz::fail;
+using dexrot::fuzz::json;
+
+constexpr std::string_view kHarness = "oracle_lines";
+
+/// The input lines as run_oracle reads them.
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t nl = text.find('\n', start);
+    std::size_t end = nl == std::string_view::npos ? text.size() : nl;
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    out.push_back(line);
+    if (nl == std::string_view::npos) break;
+    start = nl + 1;
+  }
+  return out;
+}
+
+std::size_t depth_of(const json& v) {
+  if (!v.is_structured()) return 0;
+  std::size_t d = 0;
+  for (const auto& x : v) d = std::max(d, depth_of(x));
+  return d + 1;
+}
+
+void check_answer(std::string_view line, std::string_view answer_text) {
+  std::string q(line.substr(0, 4096));
+  json answer;
+  try {
+    answer = json::parse(answer_text);
+  } catch (const json::exception& e) {
+    fail(kHarness, std::string("the answer line is not JSON: ") + e.what() + "\nanswer: " + std::string(answer_text) +
+                       "\ninput line: " + q);
+  }
+  if (answer.dump(-1, ' ', false, json::error_handler_t::replace) != answer_text)
+    fail(kHarness, "the answer line is not compact JSON with sorted keys\nanswer: " + std::string(answer_text) +
+                       "\ninput line: " + q);
+  std::string problem = dexrot::fuzz::answer_problem(answer);
+  if (!problem.empty()) fail(kHarness, problem + "\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
+  // A line that parses as an object (within the size and depth limits) is a
+  // query: its id and string op come back.
+  if (line.size() > dexrot::io::max_line_bytes) return;
+  json query = json::parse(line.begin(), line.end(), nullptr, false);
+  if (query.is_discarded() || !query.is_object() || depth_of(query) > dexrot::io::max_json_depth) return;
+  if (query.contains("id") && (!answer.contains("id") || answer["id"] != query["id"]))
+    fail(kHarness, "the query's id is not echoed\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
+  if (query.contains("op") && query["op"].is_string() && answer.value("op", json()) != query["op"])
+    fail(kHarness, "the query's op is not echoed\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view text(reinterpret_cast<const char*>(data), size);
+  std::istringstream in{std::string(text)};
+  std::ostringstream out;
+  dexrot::io::run_oracle(in, out);
+  const std::string answers = out.str();
+  std::vector<std::string_view> lines = split_lines(text);
+  std::vector<std::string_view> answer_lines;
+  std::size_t start = 0;
+  while (start < answers.size()) {
+    std::size_t nl = answers.find('\n', start);
+    if (nl == std::string::npos) fail(kHarness, "the last answer line has no newline");
+    answer_lines.push_back(std::string_view(answers).substr(start, nl - start));
+    start = nl + 1;
+  }
+  if (answer_lines.size() != lines.size())
+    fail(kHarness, std::to_string(lines.size()) + " input lines got " + std::to_string(answer_lines.size()) +
+                       " answer lines\ninput: " + std::string(text.substr(0, 4096)));
+  for (std::size_t n = 0; n < lines.size(); ++n) check_answer(lines[n], answer_lines[n]);
+  return 0;
+}
