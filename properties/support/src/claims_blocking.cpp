@@ -142,7 +142,7 @@ Outcome check_regions(const json& q) {
   Outcome o = met(perp && on_edges && v1_nearer && maximal,
                   {{"r2", {to_json(r.r2.lo), to_json(r.r2.hi)}}, {"perpendicular", perp}, {"on_edges", on_edges},
                    {"V1_nearer_vj", v1_nearer}, {"maximal", maximal},
-                   {"oracle", {{"exists", true}, {"r2", {to_json(r.V1), to_json(r.V2)}}}}});
+                   {"oracle", {{"exists", true}, {"r2", json::array({to_json(r.V1), to_json(r.V2)})}}}});
   o.tags.push_back(sign_of(r.r2.lo) > 0 || r.r2.hi < 1 ? "clipped" : "whole edge");
   return o;
 }

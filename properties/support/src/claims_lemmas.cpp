@@ -131,7 +131,10 @@ Outcome check_printed_u(const json& q, PrintedReading which) {
 // velocity of every body point; the body point at G has velocity 0, and (so
 // the check is not vacuous) the body point at X != G does not.
 Outcome check_instant_centre(const json& q) {
-  auto [g, t, pose] = grip_at(q);
+  GripAt ga = grip_at(q);  // named members: clang 14 cannot capture structured bindings
+  const Grip<Q>& g = ga.grip;
+  const Q& t = ga.t;
+  const Pose<Q>& pose = ga.pose;
   using D = Dual<Q>;
   const auto& poly = g.polygon();
   auto lift = [](const Vec2<Q>& v) { return Vec2<D>(D(v.x), D(v.y)); };
