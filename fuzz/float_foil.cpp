@@ -39,19 +39,6 @@ constexpr std::size_t kDefaultCases = 4000;
 constexpr std::uint64_t kDefaultSeed = 1;
 constexpr std::size_t kDefaultPerKind = 3;
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
 struct Found {
   Choices choices;
   std::size_t case_index = 0;
@@ -103,9 +90,8 @@ int main(int argc, char** argv) {
     if (!only.empty() && id != only) continue;
     std::map<std::string, Found> flavors;
     std::size_t valid = 0, disagree = 0;
-    const std::uint64_t base = splitmix(seed ^ fnv1a(id));
     for (std::size_t c = 0; c < cases; ++c) {
-      dexrot::support::PrngSource src(splitmix(base + c));
+      dexrot::support::PrngSource src(dexrot::support::case_seed(seed, id, c));  // as dexrot verify does
       json q = float_case(kind, src);
       FloatVerdict v = float_compare(kind, q);
       if (!v.valid) continue;

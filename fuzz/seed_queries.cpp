@@ -6,6 +6,7 @@
 //
 // tools/fuzz.sh seed oracle_lines writes them to the work corpus and merges
 // the coverage-adding ones into corpus/fuzz/oracle_lines/.
+#include "dexrot/support/source.hpp"
 #include "dexrot/support/claims.hpp"
 
 #include <cstdio>
@@ -17,12 +18,6 @@
 #include <vector>
 
 namespace {
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 }  // namespace
 
@@ -51,7 +46,7 @@ int main(int argc, char** argv) {
   for (const auto& l : lines) {
     std::string text = l.back() == '\n' ? l : l + "\n";
     char name[32];
-    std::snprintf(name, sizeof name, "seed-%016llx", static_cast<unsigned long long>(fnv1a(text)));
+    std::snprintf(name, sizeof name, "seed-%016llx", static_cast<unsigned long long>(dexrot::support::fnv1a(text)));
     std::ofstream(dir / name, std::ios::binary) << text;
   }
   std::cout << "wrote " << lines.size() << " seed queries to " << dir.string() << "\n";

@@ -25,25 +25,6 @@ using support::Outcome;
 
 namespace {
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
-/// The seed of case `index` of a claim: independent of the other claims, so
-/// adding a claim changes nothing else.
-std::uint64_t case_seed(std::uint64_t seed, const Claim& claim, std::size_t index) {
-  return splitmix(splitmix(seed ^ fnv1a(claim.label())) + index);
-}
-
 struct Row {
   const Claim* claim = nullptr;
   support::Tally tally;
@@ -147,7 +128,7 @@ int run_verify(const VerifyOptions& opts) {
     // The first few failures; each is shrunk and the smallest result is kept.
     std::vector<std::pair<support::Choices, std::size_t>> failures;
     for (std::size_t c = 0; c < opts.cases; ++c) {
-      support::PrngSource src(case_seed(opts.seed, claim, c));
+      support::PrngSource src(support::case_seed(opts.seed, claim.label(), c));
       try {
         Outcome o = support::run_case(claim, src);
         row.tally.add(o);

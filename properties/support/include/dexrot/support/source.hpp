@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string_view>
 #include <vector>
 
 namespace dexrot::support {
@@ -39,6 +40,27 @@ class Source {
   bool one_in(std::uint64_t n) { return draw(n - 1) == n - 1; }
   std::size_t pick(std::size_t n) { return static_cast<std::size_t>(draw(n - 1)); }
 };
+
+/// The splitmix64 finaliser: a well-mixed 64-bit hash step.
+inline std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// 64-bit FNV-1a of a string (stable names for streams and files).
+inline std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+/// The seed of case `index` of the stream `name` (a claim label): streams are
+/// independent, so adding one changes no other.
+inline std::uint64_t case_seed(std::uint64_t seed, std::string_view name, std::size_t index) {
+  return splitmix(splitmix(seed ^ fnv1a(name)) + index);
+}
 
 class PrngSource final : public Source {
  public:
