@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dexrot/support/corpus.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,16 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<fs::path> float_entries() {
-  std::vector<fs::path> out;
-  fs::path root = fs::path(DEXROT_CORPUS_DIR) / "counterexamples";
-  if (!fs::exists(root)) return out;
-  for (const auto& d : fs::directory_iterator(root)) {
-    if (!d.is_directory() || d.path().filename().string().rfind("float.", 0) != 0) continue;
-    for (const auto& e : fs::directory_iterator(d.path()))
-      if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return dexrot::support::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples", "float.");
 }
 
 TEST(FloatCorpus, EveryEntryStillShowsTheDisagreement) {

@@ -4,6 +4,7 @@
 // hypothesis, still fails, and reproduces the witness exactly.
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/support/claims.hpp"
+#include "dexrot/support/corpus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,15 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> entries() {
-  std::vector<fs::path> out;
-  fs::path root = fs::path(DEXROT_CORPUS_DIR) / "counterexamples";
-  if (!fs::exists(root)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<fs::path> entries() { return corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples"); }
 
 json load(const fs::path& p) {
   std::ifstream in(p);
