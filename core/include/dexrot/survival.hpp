@@ -1,0 +1,443 @@
+// survival.hpp - robust rotation decided exactly: survival sets and their
+// greatest fixpoint (SPEC 2d; claims T.theorem, T.corrected, T.n_bound; oracle
+// op `robust`).
+//
+// Nodes are the triples T = (i, j, k) with candidate blocking regions (r2 of
+// positive length); a node's state is the arc length sigma of its middle
+// finger on e_j (step_map.hpp). Links are the Lemma 5 steps T -> (j, k, l),
+// each an isometry of arc length valid on an interval of sigma.
+//
+//   W_0(T)     = r2(T)
+//   W_{m+1}(T) = { sigma in W_0(T) : some valid step lands in W_m(T') }
+//   W_inf      = the intersection of all W_m (the greatest fixpoint).
+//
+// W_m(T) is the set of starts from which m valid steps can follow one another;
+// each W_m is a finite union of intervals with exact ends (interval_set.hpp),
+// and W_{m+1} is a subset of W_m. survive() computes rounds until
+//   * every W_m is empty: NOT ROBUST; the certificate is that round M (the
+//     longest chain of blocked steps has M - 1 steps), with a longest chain;
+//   * W_{m+1} == W_m: the fixpoint, reached exactly; ROBUST when some W_inf(T)
+//     has positive length (a whole interval of starts survives for ever: the
+//     tolerance to position error the paper means), ZERO_LENGTH when W_inf is
+//     non-empty but only isolated points survive;
+//   * the round limit: UNDECIDED (with the round reached), unless a cycle
+//     certificate (below) proves robustness. Never a guess.
+//
+// Cycle certificates (T.corrected). A simple cycle of links C has a lap map
+// (the composition of its isometries, x -> +-x + c) and a lap domain D_C (the
+// starts from which every step of the lap is valid). An interval J of
+// positive length with J subset of D_C and lap(J) = J proves robustness: from
+// J the lap can be repeated for ever. J exists iff the lap is the identity
+// (c = 0, J = D_C) or a reflection whose centre c/2 lies inside D_C (J =
+// D_C intersect lap(D_C)); a translation with c != 0 drifts out of every
+// bounded set. find_cycle_certificate() searches simple cycles with that
+// propagation.
+#pragma once
+
+#include "dexrot/step_map.hpp"
+
+#include <functional>
+#include <map>
+#include <string_view>
+
+namespace dexrot {
+
+template <class FT>
+struct StepNode {
+  EdgeTriple t;
+  ParameterInterval<FT> r2;
+  IntervalSet<FT> W0;
+  std::vector<std::size_t> out;  ///< link indices, in the choice rule's order (l counterclockwise after k)
+};
+
+/// All nodes and Lemma 5 steps of a polygon, with their exact maps.
+template <class FT>
+class StepGraph {
+ public:
+  explicit StepGraph(const ConvexPolygon<FT>& poly) : poly_(poly), len_(poly) {
+    const std::size_t n = poly.size();
+    SetOps<FT> ops(len_.basis());
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t k = 0; k < n; ++k) {
+          if (i == j || j == k || i == k) continue;
+          auto iv = r2_interval(poly, (long long)i, (long long)j, (long long)k);
+          if (!iv || !(iv->lo < iv->hi)) continue;
+          StepNode<FT> node;
+          node.t = {i, j, k};
+          node.r2 = *iv;
+          node.W0 = ops.single(Interval<FT>::closed(iv->lo * len_.length(j), iv->hi * len_.length(j)));
+          index_[node.t] = nodes_.size();
+          nodes_.push_back(std::move(node));
+        }
+    for (std::size_t a = 0; a < nodes_.size(); ++a) {
+      const EdgeTriple t = nodes_[a].t;
+      if (poly.edges_parallel(t.j, t.k)) continue;  // no grip centre for the fingers kept on e_j, e_k
+      for (std::size_t step = 1; step < n; ++step) {
+        std::size_t l = (t.k + step) % n;
+        if (l == t.j) continue;
+        auto b = index({t.j, t.k, l});
+        if (!b) continue;
+        links_.push_back(make_step(poly, len_, t, nodes_[a].r2, nodes_[*b].t, nodes_[*b].r2));
+        target_.push_back(*b);
+        nodes_[a].out.push_back(links_.size() - 1);
+      }
+    }
+  }
+
+  const ConvexPolygon<FT>& polygon() const { return poly_; }
+  const EdgeLengths<FT>& lengths() const { return len_; }
+  const RootBasis<FT>& basis() const { return len_.basis(); }
+  SetOps<FT> ops() const { return SetOps<FT>(len_.basis()); }
+  const std::vector<StepNode<FT>>& nodes() const { return nodes_; }
+  const std::vector<StepLink<FT>>& links() const { return links_; }
+  std::size_t target(std::size_t link) const { return target_.at(link); }
+  std::optional<std::size_t> index(const EdgeTriple& t) const {
+    auto it = index_.find(t);
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
+  }
+  /// sigma of the point of edge parameter s on the middle edge of node a.
+  RootSpan<FT> arc(std::size_t a, const FT& s) const { return s * len_.length(nodes_[a].t.j); }
+  /// The edge parameter of sigma on the middle edge of node a, when rational.
+  std::optional<FT> parameter(std::size_t a, const RootSpan<FT>& sigma) const {
+    if (sigma.is_zero()) return FT(0);
+    return ratio(sigma, len_.length(nodes_[a].t.j));
+  }
+
+ private:
+  ConvexPolygon<FT> poly_;
+  EdgeLengths<FT> len_;
+  std::vector<StepNode<FT>> nodes_;
+  std::vector<StepLink<FT>> links_;
+  std::vector<std::size_t> target_;
+  std::map<EdgeTriple, std::size_t> index_;
+};
+
+enum class RobustVerdict { robust, zero_length, not_robust, undecided };
+
+constexpr std::string_view verdict_name(RobustVerdict v) {
+  switch (v) {
+    case RobustVerdict::robust: return "robust";
+    case RobustVerdict::zero_length: return "zero_length";
+    case RobustVerdict::not_robust: return "not_robust";
+    case RobustVerdict::undecided: return "undecided";
+  }
+  return "unknown";
+}
+
+/// A closed walk of links with an invariant interval of its lap map.
+template <class FT>
+struct CycleCertificate {
+  std::vector<std::size_t> links;  ///< in order; links[0] starts at node `start`
+  std::size_t start = 0;
+  Isometry<FT> lap;                ///< sigma at start -> sigma after one lap
+  Interval<FT> domain;             ///< starts from which the whole lap is valid
+  Interval<FT> invariant;          ///< J subset of domain with lap(J) = J
+  bool positive_length = false;
+  AngleValue<FT> lap_rotation;     ///< the signed rotation of one lap
+};
+
+template <class FT>
+struct SurvivalResult {
+  RobustVerdict verdict = RobustVerdict::undecided;
+  std::size_t rounds = 0;                        ///< W_0 .. W_rounds computed
+  bool fixpoint = false;                         ///< W_rounds == W_{rounds-1}
+  std::optional<std::size_t> empty_round;        ///< the first m with W_m empty everywhere
+  std::vector<std::vector<IntervalSet<FT>>> W;   ///< W[m][node], m = 0..rounds
+  std::optional<CycleCertificate<FT>> cycle;     ///< a cycle certificate, when the search found one
+  bool cycle_search_complete = false;
+  const IntervalSet<FT>& last(std::size_t node) const { return W.back().at(node); }
+};
+
+/// Positions of node `a` from which the step `link` is valid and lands in `target_set`.
+template <class FT>
+IntervalSet<FT> step_preimage(const StepGraph<FT>& g, std::size_t link, const IntervalSet<FT>& target_set) {
+  SetOps<FT> ops = g.ops();
+  const StepLink<FT>& L = g.links()[link];
+  return ops.intersect(ops.image(target_set, L.map.inverse()), L.domain);
+}
+
+/// Searches simple cycles of links for an invariant interval of positive
+/// length (and remembers a zero-length one). `budget` bounds the links tried;
+/// `complete` says whether the whole search space was covered.
+template <class FT>
+std::optional<CycleCertificate<FT>> find_cycle_certificate(const StepGraph<FT>& g, std::size_t budget, bool* complete) {
+  const IntervalOps<FT> iops(g.basis());
+  std::optional<CycleCertificate<FT>> best;
+  std::size_t tried = 0;
+  bool out_of_budget = false;
+  const std::size_t N = g.nodes().size();
+  std::vector<bool> on_path(N, false);
+  std::vector<std::size_t> path;
+  for (std::size_t s = 0; s < N && !(best && best->positive_length) && !out_of_budget; ++s) {
+    std::function<bool(std::size_t, const Isometry<FT>&, const Interval<FT>&)> dfs =
+        [&](std::size_t at, const Isometry<FT>& to_here, const Interval<FT>& dom) -> bool {
+      for (std::size_t li : g.nodes()[at].out) {
+        if (++tried > budget) {
+          out_of_budget = true;
+          return false;
+        }
+        const StepLink<FT>& L = g.links()[li];
+        const std::size_t b = g.target(li);
+        if (b < s || (b != s && on_path[b])) continue;
+        Interval<FT> d2 = iops.intersect(dom, iops.image(L.domain, to_here.inverse()));
+        if (iops.is_empty(d2)) continue;
+        Isometry<FT> f = then(to_here, L.map);
+        path.push_back(li);
+        if (b == s) {
+          Interval<FT> J = f.slope > 0 ? (f.offset.is_zero() ? d2 : Interval<FT>::closed(RootSpan<FT>(FT(1)), RootSpan<FT>(FT(0))))
+                                       : iops.intersect(d2, iops.image(d2, f));
+          if (!iops.is_empty(J) && (!best || (!best->positive_length && iops.has_length(J)))) {
+            CycleCertificate<FT> c;
+            c.links = path;
+            c.start = s;
+            c.lap = f;
+            c.domain = d2;
+            c.invariant = J;
+            c.positive_length = iops.has_length(J);
+            c.lap_rotation = AngleValue<FT>::zero();
+            for (std::size_t x : path) c.lap_rotation = c.lap_rotation + g.links()[x].rotation.angle();
+            best = c;
+            if (c.positive_length) {
+              path.pop_back();
+              return true;
+            }
+          }
+        } else {
+          on_path[b] = true;
+          bool done = dfs(b, f, d2);
+          on_path[b] = false;
+          if (done) {
+            path.pop_back();
+            return true;
+          }
+          if (out_of_budget) {
+            path.pop_back();
+            return false;
+          }
+        }
+        path.pop_back();
+      }
+      return false;
+    };
+    on_path[s] = true;
+    dfs(s, Isometry<FT>{1, {}}, Interval<FT>::everything());
+    on_path[s] = false;
+  }
+  if (complete) *complete = !out_of_budget || (best && best->positive_length);
+  return best;
+}
+
+struct SurvivalLimits {
+  std::size_t max_rounds = 256;
+  std::size_t cycle_budget = 200000;
+};
+
+/// The survival sets to their fixpoint (or emptiness, or the round limit),
+/// and a cycle certificate. Exact throughout.
+template <class FT>
+SurvivalResult<FT> survive(const StepGraph<FT>& g, const SurvivalLimits& lim = {}) {
+  SurvivalResult<FT> res;
+  SetOps<FT> ops = g.ops();
+  const std::size_t N = g.nodes().size();
+  std::vector<IntervalSet<FT>> W(N);
+  for (std::size_t a = 0; a < N; ++a) W[a] = g.nodes()[a].W0;
+  res.W.push_back(W);
+  std::vector<bool> changed(N, true);
+  auto all_empty = [&] {
+    for (const auto& s : W)
+      if (!s.empty()) return false;
+    return true;
+  };
+  if (all_empty()) res.empty_round = 0;
+  while (!res.empty_round && res.rounds < lim.max_rounds) {
+    std::vector<IntervalSet<FT>> next = W;
+    std::vector<bool> now_changed(N, false);
+    bool any = false;
+    for (std::size_t a = 0; a < N; ++a) {
+      bool dirty = res.rounds == 0;
+      for (std::size_t li : g.nodes()[a].out) dirty = dirty || changed[g.target(li)];
+      if (!dirty || W[a].empty()) continue;
+      IntervalSet<FT> alive;
+      for (std::size_t li : g.nodes()[a].out) alive = ops.unite(alive, step_preimage(g, li, W[g.target(li)]));
+      alive = ops.intersect(alive, W[a]);
+      if (alive != W[a]) {
+        next[a] = std::move(alive);
+        now_changed[a] = true;
+        any = true;
+      }
+    }
+    W = std::move(next);
+    changed = now_changed;
+    ++res.rounds;
+    res.W.push_back(W);
+    if (all_empty()) res.empty_round = res.rounds;
+    if (!any) {
+      res.fixpoint = true;
+      break;
+    }
+  }
+  res.cycle = find_cycle_certificate(g, lim.cycle_budget, &res.cycle_search_complete);
+  if (res.empty_round) {
+    res.verdict = RobustVerdict::not_robust;
+  } else if (res.fixpoint) {
+    bool length = false;
+    for (const auto& s : W) length = length || ops.has_length(s);
+    res.verdict = length ? RobustVerdict::robust : RobustVerdict::zero_length;
+  } else {
+    res.verdict = res.cycle && res.cycle->positive_length ? RobustVerdict::robust : RobustVerdict::undecided;
+  }
+  return res;
+}
+
+/// A point of a non-empty set: the midpoint of its first bounded piece of
+/// positive length, else its first point.
+template <class FT>
+RootSpan<FT> some_point(const IntervalSet<FT>& s, const RootBasis<FT>& basis) {
+  IntervalOps<FT> ops(basis);
+  for (const auto& p : s.parts)
+    if (!p.lo.infinite && !p.hi.infinite && ops.has_length(p)) return FT(1, 2) * (p.lo.x + p.hi.x);
+  const auto& p = s.parts.front();
+  return p.lo.infinite ? p.hi.x : p.lo.x;
+}
+
+/// One chain of valid steps: the links taken and the positions visited.
+template <class FT>
+struct Chain {
+  std::size_t start = 0;
+  std::vector<RootSpan<FT>> positions;  ///< sigma at each node visited (positions.size() = links.size() + 1)
+  std::vector<std::size_t> links;
+  AngleValue<FT> rotation;              ///< signed total
+};
+
+/// Follows valid steps from (node, sigma) that stay in the sets `stay`
+/// (indexed by node; nullptr: any valid step), choosing the first valid link
+/// in the choice rule's order, for at most max_steps steps or until a node
+/// repeats when stop_at_repeat.
+template <class FT>
+Chain<FT> follow(const StepGraph<FT>& g, std::size_t node, RootSpan<FT> sigma,
+                 const std::vector<IntervalSet<FT>>* stay, std::size_t max_steps, bool stop_at_repeat,
+                 bool* repeated = nullptr) {
+  SetOps<FT> ops = g.ops();
+  IntervalOps<FT> iops(g.basis());
+  Chain<FT> c;
+  c.start = node;
+  c.positions.push_back(sigma);
+  c.rotation = AngleValue<FT>::zero();
+  std::vector<bool> seen(g.nodes().size(), false);
+  seen[node] = true;
+  if (repeated) *repeated = false;
+  while (c.links.size() < max_steps) {
+    std::optional<std::size_t> pick;
+    for (std::size_t li : g.nodes()[node].out) {
+      const StepLink<FT>& L = g.links()[li];
+      if (!iops.contains(L.domain, sigma)) continue;
+      if (stay && !ops.contains((*stay)[g.target(li)], L.map(sigma))) continue;
+      pick = li;
+      break;
+    }
+    if (!pick) break;
+    const StepLink<FT>& L = g.links()[*pick];
+    sigma = L.map(sigma);
+    node = g.target(*pick);
+    c.links.push_back(*pick);
+    c.positions.push_back(sigma);
+    c.rotation = c.rotation + L.rotation.angle();
+    if (seen[node] && stop_at_repeat) {
+      if (repeated) *repeated = true;
+      break;
+    }
+    seen[node] = true;
+  }
+  return c;
+}
+
+/// A longest chain when the survival sets empty at round M: a start in
+/// W_{M-1} and M - 1 steps, each landing in the next lower W.
+template <class FT>
+std::optional<Chain<FT>> longest_chain(const StepGraph<FT>& g, const SurvivalResult<FT>& res) {
+  if (!res.empty_round || *res.empty_round == 0) return std::nullopt;
+  const std::size_t M = *res.empty_round;
+  SetOps<FT> ops = g.ops();
+  IntervalOps<FT> iops(g.basis());
+  const auto& top = res.W[M - 1];
+  for (std::size_t a = 0; a < top.size(); ++a) {
+    if (top[a].empty()) continue;
+    Chain<FT> c;
+    c.start = a;
+    c.rotation = AngleValue<FT>::zero();
+    RootSpan<FT> x = some_point(top[a], g.basis());
+    c.positions.push_back(x);
+    std::size_t node = a;
+    for (std::size_t m = M - 1; m > 0; --m) {
+      for (std::size_t li : g.nodes()[node].out) {
+        const StepLink<FT>& L = g.links()[li];
+        if (!iops.contains(L.domain, x) || !ops.contains(res.W[m - 1][g.target(li)], L.map(x))) continue;
+        x = L.map(x);
+        node = g.target(li);
+        c.links.push_back(li);
+        c.positions.push_back(x);
+        c.rotation = c.rotation + L.rotation.angle();
+        break;
+      }
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+/// The theorem's hypothesis read with the actual distances (T.theorem [chain]):
+/// a start and a path of Lemma 5 steps, each meeting Lemma 5's conditions
+/// (in_r2, positive_distance, lands_in_r2) at the actual position, until a
+/// triple repeats. Returns the path's links and the set of such starts, or
+/// nullopt; `complete` is false when the budget ran out first.
+template <class FT>
+struct LemmaChain {
+  std::size_t start = 0;
+  std::vector<std::size_t> links;
+  Interval<FT> starts;
+};
+
+template <class FT>
+std::optional<LemmaChain<FT>> find_lemma5_chain(const StepGraph<FT>& g, std::size_t budget, bool* complete) {
+  IntervalOps<FT> iops(g.basis());
+  const std::size_t N = g.nodes().size();
+  std::vector<bool> on_path(N, false);
+  std::vector<std::size_t> path;
+  std::size_t tried = 0;
+  bool out = false;
+  std::optional<LemmaChain<FT>> found;
+  for (std::size_t s = 0; s < N && !found && !out; ++s) {
+    std::function<bool(std::size_t, const Isometry<FT>&, const Interval<FT>&)> dfs =
+        [&](std::size_t at, const Isometry<FT>& to_here, const Interval<FT>& dom) -> bool {
+      for (std::size_t li : g.nodes()[at].out) {
+        if (++tried > budget) return (out = true, false);
+        const StepLink<FT>& L = g.links()[li];
+        if (L.lemma5_domain.empty()) continue;
+        Interval<FT> d2 = iops.intersect(dom, iops.image(L.lemma5_domain.parts.front(), to_here.inverse()));
+        if (iops.is_empty(d2)) continue;
+        const std::size_t b = g.target(li);
+        path.push_back(li);
+        if (on_path[b]) {
+          found = LemmaChain<FT>{s, path, d2};
+          return true;
+        }
+        on_path[b] = true;
+        bool done = dfs(b, then(to_here, L.map), d2);
+        on_path[b] = false;
+        if (done) return true;
+        path.pop_back();
+        if (out) return false;
+      }
+      return false;
+    };
+    on_path[s] = true;
+    dfs(s, Isometry<FT>{1, {}}, g.nodes()[s].W0.parts.front());
+    on_path[s] = false;
+  }
+  if (complete) *complete = found.has_value() || !out;
+  return found;
+}
+
+}  // namespace dexrot
