@@ -264,6 +264,21 @@ std::string answer_problem(const json& a) {
     c.need("parallelogram", is_bool, "a boolean");
     c.need("rectangle", is_bool, "a boolean");
     if (c.problem.empty()) c.expect(a["count"] == a["triangles"].size(), "count differs from the triangles listed");
+  } else if (op == "robust") {
+    c.need("verdict", [](const json& v) { return v == "robust" || v == "zero_length" || v == "not_robust" || v == "undecided"; },
+           "a verdict");
+    c.need("rounds", is_count, "a count");
+    c.need("fixpoint", is_bool, "a boolean");
+    c.need("printed_hypothesis", is_bool, "a boolean");
+    c.need("survivors", is_array, "an array");
+    c.need("basis", is_strings, "a list of radicands");
+    c.need("n", is_count, "a count");
+    if (c.problem.empty()) {
+      const bool empty = a["verdict"] == "not_robust";
+      c.expect(empty == a.contains("longest_chain") || a["empty_round"] == 0, "longest_chain iff not robust");
+      c.expect(empty == !a["empty_round"].is_null(), "empty_round iff not robust");
+      c.expect(!empty || a["survivors"].empty(), "not robust with survivors");
+    }
   } else if (op == "ops") {
     c.need("ops", is_strings, "a list of names");
   } else {

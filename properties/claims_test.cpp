@@ -18,30 +18,8 @@ using namespace dexrot::support;
 
 namespace {
 
-/// What the suite established for each reading (proofs/MODEL.md explains).
-/// Every other reading holds.
-std::string found(const Claim& c) {
-  static const std::set<std::string> fails = {
-      "L1.printed_u [printed_R]",
-      "L1.printed_u [ccw_R]",
-      "C2.1.direction [left_seen_from_G]",
-      "C2.1.direction [left_seen_from_edge]",
-      "grip.force_closure [printed_three_finger_grip]",
-      "L3.blocking [printed_literal]",
-      "L3.blocking [towards_target]",
-      "L3.blocking [towards_target_acute]",
-      "L3.blocking [first_blocked]",
-      "L4.reach [towards_Q]",
-      "L4.reach [any_blocked]",
-      "T.n_bound [ccw_first_rule]",
-      "S2.3.containing_triangle [printed]",
-      "S2.3.containing_triangle [more_edges_more_triangles]",
-      "A.four_finger_gait [robust_acute]",
-      "A.four_finger_gait [robust_any]",
-      "A.four_finger_gait [exact_acute]",
-  };
-  return fails.count(c.label()) ? "fails" : "holds";
-}
+/// What the suite established for each reading: the registry's list (claims.cpp).
+std::string found(const Claim& c) { return found_failing(c) ? "fails" : "holds"; }
 
 void report(const Claim& c, const Tally& t) {
   std::cout << "[ claim    ] " << c.label() << ": " << t.cases << " cases, " << t.hypothesis << " met the hypothesis, "

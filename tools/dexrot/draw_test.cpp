@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -61,6 +62,8 @@ using dexrot::tool::draw_svg_text;
 }
 
 bool has(const std::string& svg, const std::string& text) { return svg.find(text) != std::string::npos; }
+
+void expect_oracle_error(const json& q, const std::string& code);
 
 const json triangle = json::parse(R"([[0,0],[4,0],[1,3]])");
 
@@ -164,6 +167,85 @@ TEST(Draw, DecidePrintsTheCycle) {
   EXPECT_TRUE(has(svg, "cycle: ("));
 }
 
+TEST(Draw, RobustTriangleShowsSurvivalSetsAndCertificate) {
+  // The 3-4-5 triangle: W_inf = (1, 3) on e1 for (0, 1, 2), a reflection lap with invariant (1, 3).
+  json q = {{"op", "robust"}, {"polygon", {{0, 0}, {3, 0}, {0, 4}}}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "verdict: robust (at the fixpoint"));
+  EXPECT_TRUE(has(svg, "rounds = 7   fixpoint = true   empty_round = null"));
+  EXPECT_TRUE(has(svg, "(0, 1, 2): W = (1, 3)")) << "a legend line per node, exact";
+  EXPECT_TRUE(has(svg, "(0, 2, 1): W = (2, 4)"));
+  EXPECT_TRUE(has(svg, "cycle certificate: (0, 1, 2) -&gt; (1, 2, 0) -&gt; (2, 0, 1) -&gt; (0, 1, 2)"));
+  EXPECT_TRUE(has(svg, "invariant = (1, 3)"));
+  EXPECT_TRUE(has(svg, "printed_hypothesis = true"));
+  EXPECT_TRUE(has(svg, "chain_hypothesis = true"));
+  EXPECT_TRUE(has(svg, "<line class=\"wset c0\""));
+  EXPECT_TRUE(has(svg, "<line class=\"invariant\""));
+  EXPECT_FALSE(has(svg, "longest chain:"));
+  EXPECT_TRUE(has(svg, ">e1<"));
+}
+
+TEST(Draw, RobustRectangleShowsTheLongestChain) {
+  json q = {{"op", "robust"}, {"polygon", {{0, 0}, {2, 0}, {2, 1}, {0, 1}}}};
+  json ans = dexrot::io::answer(q);
+  ASSERT_EQ(ans.value("verdict", ""), "not_robust");
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "verdict: not_robust"));
+  EXPECT_TRUE(has(svg, "empty_round = 3"));
+  EXPECT_TRUE(has(svg, "longest chain: " + std::to_string(ans["longest_chain"]["steps"].get<int>()) + " steps"));
+  EXPECT_TRUE(has(svg, "triples: (0, 1, 2) -&gt; (1, 2, 3) -&gt; (2, 3, 0)"));
+  EXPECT_TRUE(has(svg, "p0 = 0, p1 = 1, p2 = 1"));
+  EXPECT_TRUE(has(svg, "rotation: z = (-4, 0), turns = -1"));
+  EXPECT_TRUE(has(svg, "<line class=\"chain\""));
+  EXPECT_TRUE(has(svg, ">p0<") && has(svg, ">p2<"));
+  EXPECT_TRUE(has(svg, "cycle certificate: none"));
+  EXPECT_FALSE(has(svg, "class=\"wset")) << "no survivors to draw";
+}
+
+TEST(Draw, RobustIrrationalTriangle) {
+  // Edge lengths 4, 3 sqrt(2), sqrt(10): the survival sets' ends leave Q.
+  json q = {{"op", "robust"}, {"polygon", triangle}};
+  std::string svg;
+  ASSERT_NO_THROW(svg = draw_svg(q));
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "sqrt(10)"));
+  EXPECT_TRUE(has(svg, "(0, 1, 2): W = (3*sqrt(2) - sqrt(10), 4)"));
+  EXPECT_TRUE(has(svg, "basis (radicands r_c) = [1, 2, 10]"));
+  EXPECT_TRUE(has(svg, "|d_1| = 3*sqrt(2)"));
+  EXPECT_TRUE(has(svg, "invariant = (3*sqrt(2) - sqrt(10), 4)"));
+  EXPECT_TRUE(has(svg, "<line class=\"wset c5\""));
+}
+
+TEST(Draw, RobustSquareUsesLanesPerEdge) {
+  // 16 nodes keep W = (0, 1): four lanes on each edge, coloured by lane.
+  json q = {{"op", "robust"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "verdict: robust"));
+  EXPECT_TRUE(has(svg, "16 of 24 nodes non-empty"));
+  EXPECT_TRUE(has(svg, "(3, 2, 1): W = (0, 1)"));
+  EXPECT_TRUE(has(svg, "<line class=\"wset c3\""));
+  EXPECT_FALSE(has(svg, "<line class=\"wset c4\"")) << "colour = lane when more than 8 nodes are drawn";
+  EXPECT_FALSE(has(svg, "not drawn"));
+}
+
+TEST(Draw, RobustRoundLimitAndBadInput) {
+  // Two rounds reach no fixpoint; the cycle certificate still decides.
+  json q = {{"op", "robust"}, {"polygon", {{0, 0}, {3, 0}, {0, 4}}}, {"max_rounds", 2}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "robust (no fixpoint within the round limit, but a cycle certificate"));
+  EXPECT_TRUE(has(svg, "rounds = 2   fixpoint = false"));
+  EXPECT_TRUE(has(svg, "max_rounds = 2"));
+  q["max_rounds"] = 0;
+  expect_oracle_error(q, "parse");
+  const auto ops = dexrot::tool::drawable_ops();
+  EXPECT_TRUE(std::is_sorted(ops.begin(), ops.end()));
+  EXPECT_NE(std::find(ops.begin(), ops.end(), "robust"), ops.end());
+}
+
 TEST(Draw, ForceClosureDrawsContacts) {
   json q = {{"op", "force_closure"}, {"polygon", triangle},
             {"contacts", {{{"edge", 0}, {"point", {2, 0}}}, {{"edge", 1}, {"point", {"5/2", "3/2"}}},
@@ -184,6 +266,17 @@ TEST(Draw, EveryCorpusEntry) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     json entry = json::parse(text);
     std::string svg;
+    if (entry["witness"]["oracle"].contains("error_code")) {
+      // The failure is the oracle's refusal of the input (L5.chain [any_pusher_start]):
+      // there is no motion to draw, and draw says why with the oracle's code.
+      try {
+        draw_svg_text(text);
+        ADD_FAILURE() << "expected the oracle's error";
+      } catch (const dexrot::InputError& e) {
+        EXPECT_EQ(std::string(dexrot::code_name(e.code())), entry["witness"]["oracle"]["error_code"].get<std::string>());
+      }
+      continue;
+    }
     ASSERT_NO_THROW(svg = draw_svg_text(text));
     EXPECT_TRUE(well_formed(svg));
     EXPECT_TRUE(has(svg, entry["claim"].get<std::string>() + " [" + entry["reading"].get<std::string>() + "]"));

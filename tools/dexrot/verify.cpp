@@ -30,16 +30,18 @@ struct Row {
   support::Tally tally;
   std::string verdict;
   std::string counterexample;  ///< corpus path, when written
+  std::string nondegenerate;   ///< corpus path of the minimal non-degenerate witness, when written
   std::string error;
   double seconds = 0;
 };
 
-/// True iff the case replayed from `choices` meets the hypothesis and fails.
-bool fails_on(const Claim& claim, const support::Choices& choices) {
+/// True iff the case replayed from `choices` meets the hypothesis and fails
+/// (and, with `nondegenerate`, has no degeneracy).
+bool fails_on(const Claim& claim, const support::Choices& choices, bool nondegenerate = false) {
   support::ReplaySource src(choices);
   try {
     Outcome o = support::run_case(claim, src);
-    return o.hypothesis && !o.holds;
+    return o.hypothesis && !o.holds && (!nondegenerate || o.degeneracies.empty());
   } catch (const std::exception&) {
     return false;
   }
@@ -55,11 +57,11 @@ std::pair<std::size_t, support::Choices> case_size(const Claim& claim, const sup
 
 /// Shrinks each recorded failure and keeps the smallest (deterministic).
 std::pair<support::Choices, std::size_t> smallest_counterexample(
-    const Claim& claim, const std::vector<std::pair<support::Choices, std::size_t>>& failures) {
+    const Claim& claim, const std::vector<std::pair<support::Choices, std::size_t>>& failures, bool nondegenerate) {
   std::optional<std::pair<support::Choices, std::size_t>> best;
   for (const auto& [choices, index] : failures) {
-    support::Choices shrunk =
-        support::shrink_choices(choices, [&](const support::Choices& ch) { return fails_on(claim, ch); });
+    support::Choices shrunk = support::shrink_choices(
+        choices, [&](const support::Choices& ch) { return fails_on(claim, ch, nondegenerate); });
     if (!best || case_size(claim, shrunk) < case_size(claim, best->first)) best = {shrunk, index};
   }
   return *best;
@@ -72,13 +74,15 @@ std::string slug(const std::string& s) {
 }
 
 json corpus_entry(const Claim& claim, const support::Choices& choices, std::uint64_t seed, std::size_t cases,
-                  std::size_t case_index) {
+                  std::size_t case_index, Outcome* outcome = nullptr) {
   support::ReplaySource src(choices);
   json query;
   Outcome o = support::run_case(claim, src, &query);
+  if (outcome) *outcome = o;
   json entry;
   entry["claim"] = claim.id;
   entry["reading"] = claim.reading;
+  if (claim.assesses_degeneracy) entry["witness_kind"] = o.degeneracies.empty() ? "nondegenerate" : "degenerate";
   entry["statement"] = claim.statement;
   entry["op"] = claim.op;
   entry["input"] = query;
@@ -104,6 +108,14 @@ std::string fixed(double v, int digits) {
   return os.str();
 }
 
+/// The table's verdict on degeneracy for a row.
+std::string nondegenerate_text(const Claim& claim, const support::Tally& t) {
+  if (!claim.assesses_degeneracy) return t.failures ? "not assessed" : "-";
+  if (!t.failures) return "-";
+  if (!t.nondegenerate_failures) return "none: fails only in degenerate cases";
+  return std::to_string(t.nondegenerate_failures);
+}
+
 }  // namespace
 
 int run_verify(const VerifyOptions& opts) {
@@ -117,7 +129,9 @@ int run_verify(const VerifyOptions& opts) {
     return 2;
   }
   if (!opts.corpus_dir.empty()) {  // regeneration rewrites the claim folders from scratch
-    for (const Claim* c : selected) std::filesystem::remove(std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + ".json"));
+    for (const Claim* c : selected)
+      for (const char* suffix : {".json", ".nondegenerate.json"})
+        std::filesystem::remove(std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + suffix));
   }
   const bool tty = isatty(fileno(stderr));
   for (std::size_t n = 0; n < selected.size(); ++n) {
@@ -126,13 +140,15 @@ int run_verify(const VerifyOptions& opts) {
     row.claim = &claim;
     auto start = std::chrono::steady_clock::now();
     // The first few failures; each is shrunk and the smallest result is kept.
-    std::vector<std::pair<support::Choices, std::size_t>> failures;
+    std::vector<std::pair<support::Choices, std::size_t>> failures, clean_failures;
     for (std::size_t c = 0; c < opts.cases; ++c) {
       support::PrngSource src(support::case_seed(opts.seed, claim.label(), c));
       try {
         Outcome o = support::run_case(claim, src);
         row.tally.add(o);
         if (o.hypothesis && !o.holds && failures.size() < kShrinkStarts) failures.emplace_back(src.drawn(), c);
+        if (o.hypothesis && !o.holds && o.degeneracies.empty() && clean_failures.size() < kShrinkStarts)
+          clean_failures.emplace_back(src.drawn(), c);
       } catch (const std::exception& e) {
         row.error = std::string("case ") + std::to_string(c) + ": " + e.what();
         break;
@@ -143,10 +159,18 @@ int run_verify(const VerifyOptions& opts) {
     }
     row.verdict = row.error.empty() ? row.tally.verdict(claim) : "error";
     if (!failures.empty() && !opts.corpus_dir.empty()) {
-      auto [minimal, index] = smallest_counterexample(claim, failures);
+      auto [minimal, index] = smallest_counterexample(claim, failures, false);
       auto path = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".json");
-      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index));
+      Outcome written;
+      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index, &written));
       row.counterexample = path.string();
+      // The minimal witness is degenerate: keep the minimal non-degenerate one beside it.
+      if (claim.assesses_degeneracy && !written.degeneracies.empty() && !clean_failures.empty()) {
+        auto [clean, clean_index] = smallest_counterexample(claim, clean_failures, true);
+        auto cpath = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".nondegenerate.json");
+        write_json(cpath, corpus_entry(claim, clean, opts.seed, opts.cases, clean_index));
+        row.nondegenerate = cpath.string();
+      }
     }
     row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (opts.progress)
@@ -158,8 +182,9 @@ int run_verify(const VerifyOptions& opts) {
 
   // The table.
   std::ostringstream md;
-  md << "| claim | reading | expected | cases | hypothesis met | result | sub-cases | counterexample |\n"
-     << "|---|---|---|---:|---:|---|---|---|\n";
+  md << "| claim | reading | expected | cases | hypothesis met | result | non-degenerate failures | sub-cases | "
+        "counterexample |\n"
+     << "|---|---|---|---:|---:|---|---|---|---|\n";
   json report = {{"seed", opts.seed}, {"cases", opts.cases}, {"claims", json::array()}};
   int exit_code = 0;
   for (const auto& r : rows) {
@@ -167,8 +192,10 @@ int run_verify(const VerifyOptions& opts) {
     for (const auto& [t, count] : r.tally.tags) tags += (tags.empty() ? "" : ", ") + t + ": " + std::to_string(count);
     md << "| " << r.claim->id << " | " << r.claim->reading << " | " << support::expectation_name(r.claim->expected)
        << " | " << r.tally.cases << " | " << r.tally.hypothesis << " | **" << r.verdict << "**"
-       << (r.tally.failures ? " (" + std::to_string(r.tally.failures) + " failing)" : "") << " | " << tags << " | "
-       << (r.counterexample.empty() ? (r.tally.failures ? "(not written)" : "-") : r.counterexample) << " |\n";
+       << (r.tally.failures ? " (" + std::to_string(r.tally.failures) + " failing)" : "") << " | "
+       << nondegenerate_text(*r.claim, r.tally) << " | " << tags << " | "
+       << (r.counterexample.empty() ? (r.tally.failures ? "(not written)" : "-") : r.counterexample)
+       << (r.nondegenerate.empty() ? "" : "; non-degenerate: " + r.nondegenerate) << " |\n";
     report["claims"].push_back({{"claim", r.claim->id},
                                 {"reading", r.claim->reading},
                                 {"statement", r.claim->statement},
@@ -176,6 +203,10 @@ int run_verify(const VerifyOptions& opts) {
                                 {"cases", r.tally.cases},
                                 {"hypothesis_met", r.tally.hypothesis},
                                 {"failures", r.tally.failures},
+                                {"nondegenerate_failures", r.claim->assesses_degeneracy
+                                                               ? json(r.tally.nondegenerate_failures)
+                                                               : json(nullptr)},
+                                {"nondegenerate_counterexample", r.nondegenerate},
                                 {"result", r.verdict},
                                 {"subcases", r.tally.tags},
                                 {"counterexample", r.counterexample},

@@ -4,6 +4,7 @@
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
 #include "dexrot/io/json_io.hpp"
+#include "dexrot/io/ops_robust.hpp"
 
 namespace dexrot::io {
 
@@ -80,7 +81,6 @@ json reach_op(const json& query) {
 /// Polygons with more vertices get too_large: the link graph has n^3 nodes.
 constexpr std::size_t max_decide_vertices = 24;
 
-json triple_json(const EdgeTriple& t) { return json::array({t.i, t.j, t.k}); }
 
 template <class FT>
 json decide_op(const json& query) {

@@ -1129,6 +1129,26 @@ TEST(Gait, AngleObjects) {
   EXPECT_EQ(e["sense"], "ccw");
 }
 
+// The unit square along its cycle of consecutive edges (a Lemma 5 cycle with
+// an identity lap, survival.hpp): four blocked quarter turns per lap, and the
+// fixed fingers come back to where they started after one lap.
+TEST(Gait, SquareAlongAFourEdgeSequence) {
+  json a = ask(query(R"({"op":"gait","polygon":[[0,0],[1,0],[1,1],[0,1]],"edges":[1,2,3,0],)"
+                     R"("P":["1","1/3"],"Q":["1","1"],"angle":{"t":"0","turns":-2},"mode":"robust","max_steps":8})"));
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  ASSERT_EQ(a["steps"].size(), 8u) << a.dump();
+  EXPECT_TRUE(a["reached"].get<bool>());
+  // Each block comes exactly as a contact reaches a corner (a tie with leaves
+  // P, R): on closed edges that is still the blocked configuration.
+  for (const auto& st : a["steps"]) {
+    EXPECT_EQ(st["event"], "tie") << st.dump();
+    EXPECT_NE(st["tied"].get<std::string>().find("blocked_j"), std::string::npos) << st.dump();
+  }
+  EXPECT_EQ(a["steps"][4]["fixed"][0]["point"], a["steps"][0]["fixed"][0]["point"]);
+  EXPECT_EQ(a["steps"][4]["fixed"][0]["edge"], 1);
+  EXPECT_EQ(a["steps"][2]["pusher"]["edge"], 1);  // step 2 pushes on the sequence's element 4 mod 4 = e_1
+}
+
 TEST(Gait, Errors) {
   const std::string ok = gait_1415;
   ASSERT_EQ(code_of(ask(ok)), "");
@@ -1137,7 +1157,9 @@ TEST(Gait, Errors) {
   expect_error(ask_without(ok, "angle"), "parse");
   expect_error(ask_without(ok, "P"), "parse");
   expect_error(ask_with(ok, "edges", query("[0,2]")), "parse");
-  expect_error(ask_with(ok, "edges", query("[0,2,1,0]")), "parse");
+  // A cyclic sequence may be longer than three (polygons); on a triangle a
+  // fourth edge repeats one inside a window of three.
+  expect_error(ask_with(ok, "edges", query("[0,2,1,0]")), "bad_index");
   expect_error(ask_with(ok, "edges", "021"), "parse");
   expect_error(ask_with(ok, "edges", query(R"([0,"2",1])")), "parse");
   expect_error(ask_with(ok, "angle", "1"), "parse");

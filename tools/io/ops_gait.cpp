@@ -12,6 +12,8 @@ namespace {
 /// The answer repeats the running total at every step and exact angles grow
 /// by a few digits per step: 1024 steps keep an answer line to a few MB.
 constexpr std::size_t max_gait_steps = 1024;
+/// The longest cyclic edge sequence a gait takes (a simple cycle of triples of a 24-gon is far shorter).
+constexpr std::size_t max_gait_edges = 4096;
 
 template <class FT>
 json angle_out(const AngleValue<FT>& a) {
@@ -59,9 +61,11 @@ GaitRequest<FT> gait_request(const json& query) {
 
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
   const json& e = require_field(query, "edges");
-  if (!e.is_array() || e.size() != 3) throw_parse("edges", "expected three edge indices [a, b, c]");
-  std::array<std::size_t, 3> edges{};
-  for (std::size_t n = 0; n < 3; ++n) {
+  if (!e.is_array() || e.size() < 3 || e.size() > max_gait_edges)
+    throw_parse("edges", "expected a cyclic sequence of 3 to " + std::to_string(max_gait_edges) +
+                             " edge indices [a, b, c, ...]");
+  std::vector<std::size_t> edges(e.size());
+  for (std::size_t n = 0; n < e.size(); ++n) {
     long long v = index_from_json(e[n], element_path("edges", n));
     poly.check_index(v, "edges[]");
     edges[n] = static_cast<std::size_t>(v);

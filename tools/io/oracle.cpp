@@ -7,6 +7,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 #include "dexrot/io/ops_containing.hpp"
+#include "dexrot/io/ops_robust.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <algorithm>
@@ -93,6 +94,7 @@ struct Registry {
     ops["reach"] = reach_handler();
     ops["decide"] = decide_handler();
     ops["gait"] = gait_handler();
+    ops["robust"] = robust_handler();
   }
 };
 

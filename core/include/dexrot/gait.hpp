@@ -104,12 +104,27 @@ std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
 /// a signed exact angle (its sign gives the sense). Throws InputError for bad
 /// input (indices, contacts off their edges, P == Q); a gait that cannot go on
 /// returns with `reason` set.
+///
+/// General form (polygons, n >= 4): `edges` is a cyclic edge sequence
+/// e_0, e_1, ..., e_{p-1} (p >= 3) and step s fixes fingers on e_{s mod p},
+/// e_{s+1 mod p} and pushes on e_{s+2 mod p}: the steps follow the triples
+/// (e_s, e_{s+1}, e_{s+2}), e.g. a cycle of Lemma 5 links (survival.hpp). For a
+/// triangle's (a, b, c) this is the schedule above. Every window of three must
+/// be distinct edges (only the windows the steps use: a sequence of p edges
+/// with max_steps <= p - 2 never wraps, so it may be an open path).
 template <class FT>
-GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3> edges, Point2<FT> P, Point2<FT> Q,
-                        const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
-  for (std::size_t e : edges) poly.check_index(static_cast<long long>(e), "edges[]");
-  if (edges[0] == edges[1] || edges[1] == edges[2] || edges[0] == edges[2])
-    throw InputError(ErrorCode::bad_index, "the gait's three edges must be distinct");
+GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::size_t>& sequence, Point2<FT> P,
+                        Point2<FT> Q, const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
+  const std::size_t p = sequence.size();
+  if (p < 3) throw InputError(ErrorCode::bad_index, "the gait needs at least three edges");
+  for (std::size_t e : sequence) poly.check_index(static_cast<long long>(e), "edges[]");
+  // The windows the steps use: all cyclic ones once the gait can wrap, else the first max_steps.
+  const std::size_t windows = max_steps + 2 > p ? p : max_steps;
+  for (std::size_t a = 0; a < windows; ++a)
+    if (sequence[a] == sequence[(a + 1) % p] || sequence[a] == sequence[(a + 2) % p] ||
+        sequence[(a + 1) % p] == sequence[(a + 2) % p])
+      throw InputError(ErrorCode::bad_index, "every three consecutive edges of the gait must be distinct");
+  std::array<std::size_t, 3> edges{sequence[0], sequence[1], sequence[2]};
   GaitResult<FT> out;
   const AngleValue<FT> zero = AngleValue<FT>::zero();
   out.sense = compare(request, zero) < 0 ? Sense::cw : Sense::ccw;
@@ -202,7 +217,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
     out.steps.push_back(step);
     if (compare(turned, goal) >= 0) break;  // reached: no hand-over needed
     // Reassign: f_{s+1} released, the free finger pushes; the triple turns.
-    edges = {b, c, a};
+    edges = {b, c, sequence[(s + 3) % p]};
     P = Qb;
     Q = Rb;
     free_finger = (free_finger + 1) % 4;
@@ -213,6 +228,14 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3
   }
   out.reached = true;
   return out;
+}
+
+/// The triangle schedule: the cyclic sequence (a, b, c).
+template <class FT>
+GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3> edges, Point2<FT> P, Point2<FT> Q,
+                        const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
+  return run_gait(poly, std::vector<std::size_t>(edges.begin(), edges.end()), std::move(P), std::move(Q), request, mode,
+                  max_steps);
 }
 
 }  // namespace dexrot

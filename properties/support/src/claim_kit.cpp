@@ -1,5 +1,7 @@
 #include "dexrot/support/claim_kit.hpp"
 
+#include <algorithm>
+
 namespace dexrot::support {
 
 using io::to_json;
@@ -45,6 +47,31 @@ Outcome not_met(std::string why) {
   Outcome o;
   o.witness = {{"hypothesis_not_met", std::move(why)}};
   return o;
+}
+
+std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly) {
+  std::vector<std::string> out;
+  const std::size_t n = poly.size();
+  bool right = false, parallel = false, perpendicular = false;
+  for (std::size_t a = 0; a < n; ++a) {
+    right = right || sign_of(dot(poly.direction(a), poly.direction(a + 1))) == 0;
+    for (std::size_t b = a + 1; b < n; ++b) {
+      parallel = parallel || poly.edges_parallel(a, b);
+      perpendicular = perpendicular || sign_of(dot(poly.direction(a), poly.direction(b))) == 0;
+    }
+  }
+  if (right) out.push_back("right angle");
+  if (parallel) out.push_back("parallel edges");
+  if (perpendicular) out.push_back("perpendicular edges");
+  return out;
+}
+
+void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies) {
+  std::sort(degeneracies.begin(), degeneracies.end());
+  degeneracies.erase(std::unique(degeneracies.begin(), degeneracies.end()), degeneracies.end());
+  o.degeneracies = degeneracies;
+  if (o.hypothesis) o.witness["degeneracies"] = degeneracies;
+  o.tags.push_back(degeneracies.empty() ? "non-degenerate" : "degenerate");
 }
 
 bool in_unit_interval(const Q& s) { return sign_of(s) >= 0 && sign_of(s - 1) <= 0; }

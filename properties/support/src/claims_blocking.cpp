@@ -374,13 +374,53 @@ std::optional<ChainStart> chain_start(const json& q, std::string* why) {
   return ChainStart{ev, g, std::size_t(l)};
 }
 
-Outcome check_l5(const json& q) {
+/// Degeneracies of an L5 start: the polygon's, a finger on a vertex, V at an
+/// end of r2 (a region boundary), |VW| at an end of Delta_Omega.
+std::vector<std::string> l5_degeneracies(const json& q) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  std::vector<std::string> out = polygon_degeneracies(poly);
+  Pt V = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
+  for (const Pt& x : {V, W})
+    for (std::size_t v = 0; v < poly.size(); ++v)
+      if (x == poly.vertex(v)) out.push_back("contact on a vertex");
+  const json& f = q.at("from");
+  long long fi = f[0].get<long long>(), fj = f[1].get<long long>(), fk = f[2].get<long long>();
+  long long l = io::index_field(q, "k");
+  auto r = blocking_regions(poly, fi, fj, fk), rn = blocking_regions(poly, fj, fk, l);
+  if (r) {
+    Q s = poly.edge_parameter(std::size_t(fj), V);
+    if (s == r->r2.lo || s == r->r2.hi) out.push_back("start at an end of r2");
+    if (rn)
+      if (auto omega = lemma5_overlap(*r, *rn)) {
+        Q d2 = squared_length(W - V);
+        if (d2 == (*omega)[0] || d2 == (*omega)[1]) out.push_back("distance at an end of Delta_Omega");
+      }
+  }
+  return out;
+}
+
+/// L5.chain. Reading towards_next states the hypothesis the event simulation
+/// needs and Lemma 5 does not: the pusher's start (the foot of G = V on e_l)
+/// lies on the closed e_l. Reading any_pusher_start drops it: a start whose
+/// pusher would be off its edge is a failure of the lemma as printed.
+Outcome check_l5(const json& q, bool any_pusher_start) {
   std::string why;
   auto cs = chain_start(q, &why);
-  if (!cs) return not_met(why);
+  if (!cs && any_pusher_start && why.find("not on the closed edge e_k") != std::string::npos) {
+    Outcome o = met(false, {{"pusher_start", "the foot of G on e_l is off e_l"}, {"oracle", {{"error_code", "not_on_edge"}}}});
+    o.tags.push_back("pusher starts off its edge");
+    mark_degeneracies(o, l5_degeneracies(q));
+    return o;
+  }
+  if (!cs) {
+    Outcome o = not_met(why);
+    if (why.find("not on the closed edge e_k") != std::string::npos) o.tags.push_back("skipped: pusher starts off its edge");
+    return o;
+  }
   Outcome o = met(reaches(*cs->ev, EventKind::blocked_j), {{"oracle", event_json(*cs->ev)}});
   o.tags.push_back(std::string("first event ") + std::string(event_name(cs->ev->kind)));
   o.tags.push_back(cs->grip.polygon().size() == 3 ? "triangle" : "polygon");
+  if (any_pusher_start) mark_degeneracies(o, l5_degeneracies(q));
   return o;
 }
 
@@ -487,9 +527,15 @@ std::vector<Claim> blocking_claims() {
                "as towards_Q, but reaching either blocked configuration (G at Q or at P) before a contact leaves counts",
                "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, true); }});
   c.push_back({"L5.chain", "towards_next",
-               "from the blocked configuration of (i,j,k) with |VW| in Delta_Omega, fixing V, W and tracking on e_l "
-               "reaches the blocked configuration of (j,k,l)",
-               "reach", E::to_find_out, l5_query, check_l5});
+               "from the blocked configuration of (i,j,k) with |VW| in Delta_Omega and (a stated hypothesis Lemma 5 "
+               "does not make) the pusher's start, the foot of G on e_l, on the closed e_l: fixing V, W and tracking "
+               "on e_l reaches the blocked configuration of (j,k,l)",
+               "reach", E::to_find_out, l5_query, [](const json& q) { return check_l5(q, false); }});
+  c.push_back({"L5.chain", "any_pusher_start",
+               "as printed: from the blocked configuration of (i,j,k) with |VW| in Delta_Omega, fixing V, W and "
+               "pushing on e_l reaches the blocked configuration of (j,k,l) (a pusher start off e_l fails)",
+               "reach", E::to_find_out, l5_query, [](const json& q) { return check_l5(q, true); }});
+  c.back().assesses_degeneracy = true;
   c.push_back({"T.step_angle", "sector_angle",
                "a step from blocked to blocked turns the body by the angle at X of the sector holding the polygon",
                "reach", E::holds, l5_query, check_step_angle});

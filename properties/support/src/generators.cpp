@@ -77,7 +77,51 @@ std::vector<Pt> vertices_of(const std::vector<Support>& s) {
 }
 }  // namespace
 
+namespace {
+std::vector<Support> pythagorean_supports(Source& src, int max_vertices);
+}
+
 std::vector<Pt> gen_pythagorean_polygon(Source& src, int max_vertices) {
+  return vertices_of(pythagorean_supports(src, max_vertices));
+}
+
+std::vector<Pt> gen_tangential_polygon(Source& src, int max_vertices) {
+  std::vector<Support> s = pythagorean_supports(src, max_vertices);
+  for (auto& x : s) x.h = Q(1) + x.t * x.t;  // every support line at distance 1 from the origin
+  return vertices_of(s);
+}
+
+const char* family_name(PolygonFamily f) {
+  switch (f) {
+    case PolygonFamily::triangle: return "triangle";
+    case PolygonFamily::quadrilateral: return "quadrilateral";
+    case PolygonFamily::tangential: return "tangential";
+    case PolygonFamily::pythagorean: return "pythagorean";
+    case PolygonFamily::rectangle: return "rectangle";
+    case PolygonFamily::hull: return "hull";
+  }
+  return "?";
+}
+
+std::vector<Pt> gen_rational_polygon(Source& src, PolygonFamily* family) {
+  auto f = static_cast<PolygonFamily>(src.pick(6));
+  if (family) *family = f;
+  switch (f) {
+    case PolygonFamily::triangle: return gen_triangle(src, AngleKind::any, AngleKind::any);
+    case PolygonFamily::quadrilateral: return gen_hull_polygon(src, 4, 6);
+    case PolygonFamily::tangential: return gen_tangential_polygon(src, 6);
+    case PolygonFamily::pythagorean: return gen_pythagorean_polygon(src, 7);
+    case PolygonFamily::rectangle: {
+      Q w(1 + src.range(0, 3)), h = src.coin() ? w : Q(1 + src.range(0, 3));
+      return {Pt(Q(0), Q(0)), Pt(w, Q(0)), Pt(w, h), Pt(Q(0), h)};
+    }
+    case PolygonFamily::hull: break;
+  }
+  return gen_hull_polygon(src, 12, 10);
+}
+
+namespace {
+std::vector<Support> pythagorean_supports(Source& src, int max_vertices) {
   // Normals by half-angle tangent t (angle 2 atan t, increasing in t). Gaps
   // between consecutive normals are < pi iff 1 + t_a t_b > 0; the wrap gap
   // from the largest back to the smallest is < pi iff 1 + t_min t_max < 0.
@@ -111,8 +155,9 @@ std::vector<Pt> gen_pythagorean_polygon(Source& src, int max_vertices) {
     else
       s.insert(s.begin() + static_cast<std::ptrdiff_t>(at), cut);
   }
-  return vertices_of(s);
+  return s;
 }
+}  // namespace
 
 std::vector<Pt> gen_polygon(Source& src, int max_vertices) {
   return src.coin() ? gen_pythagorean_polygon(src, max_vertices) : gen_hull_polygon(src, max_vertices + 1);

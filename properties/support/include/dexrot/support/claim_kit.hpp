@@ -32,12 +32,19 @@ Outcome met(bool holds, json witness);
 /// An outcome that did not meet its hypothesis (with the reason, for readers).
 Outcome not_met(std::string why);
 
+/// The polygon's degeneracies: "right angle", "parallel edges", "perpendicular edges".
+std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly);
+
+/// Adds the degeneracies to the outcome and to its witness ("degeneracies").
+void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies);
+
 /// True iff 0 <= s <= 1.
 bool in_unit_interval(const Q& s);
 
 // The claim groups, each in its own file, in SPEC 2 order.
 std::vector<Claim> lemma_claims();
 std::vector<Claim> blocking_claims();
+std::vector<Claim> robust_claims();  // claims_robust.cpp: the theorem decided exactly
 std::vector<Claim> polygon_claims();
 std::vector<Claim> gait_claims();
 

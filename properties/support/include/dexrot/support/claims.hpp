@@ -27,6 +27,11 @@ struct Outcome {
   bool holds = true;             ///< the conclusion holds (meaningful when hypothesis)
   json witness = json::object(); ///< exact values showing what was found
   std::vector<std::string> tags; ///< sub-cases reached (reported, some required)
+  /// Degeneracies of the instance (a contact on a vertex, a right angle,
+  /// parallel or perpendicular edges, ...), for claims that assess them
+  /// (`assesses_degeneracy`). A failure counts for the headline only when a
+  /// non-degenerate witness exists; verify shrinks within that set too.
+  std::vector<std::string> degeneracies;
 };
 
 enum class Expectation { holds, fails, to_find_out };
@@ -43,12 +48,22 @@ struct Claim {
   /// Tags that must each be met at least once for a "holds" verdict (a
   /// "sometimes" claim, or a sub-case the generator is required to reach).
   std::vector<std::string> required_tags = {};
+  /// The check fills Outcome::degeneracies (else: "not assessed").
+  bool assesses_degeneracy = false;
 
   std::string label() const { return id + " [" + reading + "]"; }
 };
 
 /// Every claim, in SPEC 2 order.
 const std::vector<Claim>& all_claims();
+
+/// What the suite established for a reading (proofs/MODEL.md explains each):
+/// true when it fails (a counterexample exists and is in the corpus). The one
+/// list of failing readings: claims_test, the corpus replay and the fuzz
+/// harnesses read it.
+bool found_failing(const Claim& claim);
+/// The labels of every reading found failing.
+const std::vector<std::string>& failing_labels();
 const Claim* find_claim(const std::string& id, const std::string& reading);
 
 /// Runs one generated case: draws a query from `src`, checks it. An InputError
@@ -58,6 +73,7 @@ Outcome run_case(const Claim& claim, Source& src, json* query_out = nullptr);
 /// Aggregate over many cases of one claim.
 struct Tally {
   std::size_t cases = 0, hypothesis = 0, failures = 0;
+  std::size_t nondegenerate_failures = 0;  ///< failures whose instance has no degeneracy
   std::map<std::string, std::size_t> tags;
   /// "holds", "fails", or "vacuous" (no case met the hypothesis or a required tag).
   std::string verdict(const Claim& claim) const;

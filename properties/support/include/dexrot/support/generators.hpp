@@ -38,6 +38,20 @@ std::vector<Pt> gen_pythagorean_polygon(Source& src, int max_vertices = 7);
 /// Either family.
 std::vector<Pt> gen_polygon(Source& src, int max_vertices = 7);
 
+/// A tangential polygon (an incircle: every edge line at distance 1 from the
+/// origin) with rational vertices and rational edge lengths: the normals of
+/// gen_pythagorean_polygon, all supports moved onto the unit circle.
+std::vector<Pt> gen_tangential_polygon(Source& src, int max_vertices = 6);
+
+/// The families of general rational polygons (the theorem's claims): integer
+/// triangles of every angle kind, hull quadrilaterals (edge lengths usually
+/// irrational), tangential polygons, Pythagorean polygons (rational normals),
+/// rectangles (half of them squares), hulls of up to 12 points (n-gons,
+/// irrational lengths).
+enum class PolygonFamily { triangle, quadrilateral, tangential, pythagorean, rectangle, hull };
+const char* family_name(PolygonFamily f);
+std::vector<Pt> gen_rational_polygon(Source& src, PolygonFamily* family = nullptr);
+
 enum class AngleKind { acute, right, obtuse, any };
 const char* angle_kind_name(AngleKind k);
 

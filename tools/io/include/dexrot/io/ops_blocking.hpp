@@ -16,7 +16,8 @@
 //          regions), walk (the choice-rule iteration from the first robust
 //          start: chain, repeated, iterations), max_iterations over all starts
 //          whose walk repeats, n.
-// gait     in: polygon, edges [a, b, c], P (on e_a), Q (on e_b), angle
+// gait     in: polygon, edges [a, b, c, ...] (a cyclic sequence; step s fixes
+//          fingers on its edges s, s+1 and pushes on s+2), P (on e_a), Q (on e_b), angle
 //          ({"t": "p/q", "turns": k} or {"z": [x, y], "turns": k}; its sign is
 //          the sense), mode ("robust" | "exact"), max_steps (default 64).
 //          out: sense, reached, reason (when not reached), total {z, turns},
@@ -43,7 +44,7 @@ Handler gait_handler();  // ops_gait.cpp
 template <class FT>
 struct GaitRequest {
   ConvexPolygon<FT> poly;
-  std::array<std::size_t, 3> edges;
+  std::vector<std::size_t> edges;  ///< cyclic: step s uses edges s, s+1 (fixed), s+2 (pusher)
   Point2<FT> P, Q;
   AngleValue<FT> angle;
   GaitMode mode;

@@ -1,0 +1,411 @@
+// claims_robust.cpp - the theorem decided for real (SPEC 2c, 2d): the exact
+// step map against the event simulation (T.step_map), the theorem's
+// hypothesis against the exact survival sets (T.theorem), the corrected
+// condition (T.corrected), the iteration bound on actual chains
+// (T.n_bound [actual_chain]) and the mechanics against the model
+// (T.gait_agrees). The ground truth is core/survival.hpp; its step map is
+// checked against first_event, never against the paper's own criterion.
+#include "dexrot/support/claim_kit.hpp"
+
+#include "dexrot/events.hpp"
+#include "dexrot/gait.hpp"
+#include "dexrot/io/ops_blocking.hpp"
+#include "dexrot/io/ops_robust.hpp"
+#include "dexrot/survival.hpp"
+
+namespace dexrot::support {
+
+using io::to_json;
+
+namespace {
+
+// ------------------------------------------------------------ the decision
+
+json robust_query(Source& src) {
+  PolygonFamily f;
+  std::vector<Pt> verts = gen_rational_polygon(src, &f);
+  return {{"op", "robust"}, {"polygon", to_json(verts)}, {"family", family_name(f)}};
+}
+
+/// Everything the theorem's readings need, computed once per query.
+struct Decided {
+  ConvexPolygon<Q> poly;
+  StepGraph<Q> g;
+  SurvivalResult<Q> res;
+  bool printed = false;                       ///< decide's cycle of Lemma 5 links exists
+  std::optional<LemmaChain<Q>> chain;         ///< the chain reading's witness
+  bool chain_complete = false;
+  std::string family;
+
+  explicit Decided(const json& q)
+      : poly(io::polygon_field<Q>(q)), g(poly), res(survive(g)), printed(!RegionGraph<Q>(poly).find_cycle().empty()) {
+    chain = find_lemma5_chain(g, SurvivalLimits{}.cycle_budget, &chain_complete);
+    family = q.contains("family") && q["family"].is_string() ? q["family"].get<std::string>() : "given";
+  }
+  bool decided() const { return res.verdict != RobustVerdict::undecided; }
+  bool robust() const { return res.verdict == RobustVerdict::robust; }
+  json chain_hypothesis() const { return chain ? json(true) : chain_complete ? json(false) : json(nullptr); }
+
+  /// The oracle's own fields for this polygon (replayed by the corpus test).
+  json oracle() const {
+    return {{"verdict", std::string(verdict_name(res.verdict))},
+            {"printed_hypothesis", printed},
+            {"chain_hypothesis", chain_hypothesis()},
+            {"empty_round", res.empty_round ? json(*res.empty_round) : json(nullptr)}};
+  }
+  json triple(std::size_t node) const { return io::triple_json(g.nodes()[node].t); }
+  json witness() const {
+    json w = {{"oracle", oracle()}, {"rounds", res.rounds}, {"n", poly.size()}};
+    if (auto lc = longest_chain(g, res)) {
+      json triples = json::array({triple(lc->start)});
+      for (std::size_t li : lc->links) triples.push_back(triple(g.target(li)));
+      w["longest_chain"] = {{"steps", lc->links.size()}, {"triples", triples}};
+    }
+    if (res.cycle) {
+      json cyc = json::array({triple(res.cycle->start)});
+      for (std::size_t li : res.cycle->links) cyc.push_back(triple(g.target(li)));
+      w["certificate"] = {{"cycle", cyc},
+                          {"invariant", io::interval_text(res.cycle->invariant, g.basis())},
+                          {"positive_length", res.cycle->positive_length}};
+    }
+    if (chain) {
+      json triples = json::array({triple(chain->start)});
+      for (std::size_t li : chain->links) triples.push_back(triple(g.target(li)));
+      w["chain"] = {{"triples", triples}, {"starts", io::interval_text(chain->starts, g.basis())}};
+    }
+    return w;
+  }
+  Outcome outcome(bool holds) const {
+    Outcome o = met(holds, witness());
+    o.tags.push_back("family " + family);
+    o.tags.push_back(std::string("verdict ") + std::string(verdict_name(res.verdict)));
+    o.tags.push_back(g.basis().size() > 1 ? "irrational lengths" : "rational lengths");
+    mark_degeneracies(o, polygon_degeneracies(poly));
+    return o;
+  }
+};
+
+enum class TheoremReading { printed, printed_nonempty, chain, converse, chain_converse };
+
+Outcome check_theorem(const json& q, TheoremReading reading) {
+  Decided d(q);
+  if (!d.decided()) return not_met("undecided after " + std::to_string(d.res.rounds) + " rounds");
+  switch (reading) {
+    case TheoremReading::printed:
+      if (!d.printed) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
+      return d.outcome(d.robust());
+    case TheoremReading::printed_nonempty:
+      if (!d.printed) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
+      return d.outcome(d.res.verdict != RobustVerdict::not_robust);
+    case TheoremReading::chain:
+      if (!d.chain) return not_met(d.chain_complete ? "no start meets Lemma 5's conditions until a triple repeats"
+                                                    : "the chain search ran out of budget");
+      return d.outcome(d.robust());
+    case TheoremReading::converse:
+      if (!d.robust()) return not_met("not robust");
+      return d.outcome(d.printed);
+    case TheoremReading::chain_converse:
+      if (!d.robust()) return not_met("not robust");
+      if (!d.chain && !d.chain_complete) return not_met("the chain search ran out of budget");
+      return d.outcome(d.chain.has_value());
+  }
+  return not_met("unknown reading");
+}
+
+/// T.corrected: robust iff some simple cycle of steps has an invariant interval
+/// of positive length under its lap map (an identity lap with a domain of
+/// positive length, or a reflection centred inside its domain).
+Outcome check_corrected(const json& q) {
+  Decided d(q);
+  if (d.res.verdict == RobustVerdict::undecided) return not_met("undecided by the survival sets");
+  const bool certified = d.res.cycle && d.res.cycle->positive_length;
+  if (!certified && !d.res.cycle_search_complete) return not_met("the cycle search ran out of budget");
+  Outcome o = d.outcome(certified == d.robust());
+  o.tags.push_back(d.robust() ? "robust" : "not robust");
+  if (certified) o.tags.push_back(d.res.cycle->lap.slope > 0 ? "identity lap" : "reflection lap");
+  return o;
+}
+
+/// T.n_bound on actual chains: from a point of W_inf at every node, the chain
+/// that always takes the first valid step (l counterclockwise after k) landing
+/// in W_inf repeats a triple within n iterations.
+Outcome check_n_bound_actual(const json& q, bool cycle_length) {
+  Decided d(q);
+  if (!d.res.fixpoint) return not_met("no fixpoint");
+  std::size_t worst = 0, starts = 0;
+  json worst_chain;
+  bool closed = true;
+  for (std::size_t a = 0; a < d.g.nodes().size(); ++a) {
+    const IntervalSet<Q>& W = d.res.last(a);
+    if (W.empty()) continue;
+    ++starts;
+    bool repeated = false;
+    Chain<Q> c = follow(d.g, a, some_point(W, d.g.basis()), &d.res.W.back(), 4 * d.g.nodes().size() + 4, true, &repeated);
+    closed = closed && repeated;
+    std::size_t measure = c.links.size();
+    if (cycle_length && repeated) {  // steps from the first visit of the repeated triple
+      const std::size_t end = d.g.target(c.links.back());
+      std::size_t first = 0;
+      std::size_t node = a;
+      while (node != end) node = d.g.target(c.links[first++]);
+      measure = c.links.size() - first;
+    }
+    if (measure >= worst) {
+      worst = measure;
+      worst_chain = json::array({d.triple(a)});
+      for (std::size_t li : c.links) worst_chain.push_back(d.triple(d.g.target(li)));
+    }
+  }
+  if (starts == 0) return not_met("W_inf is empty");
+  Outcome o = d.outcome(closed && worst <= d.poly.size());
+  o.witness["worst"] = worst;
+  o.witness["worst_chain"] = worst_chain;
+  if (!closed) o.witness["problem"] = "a point of W_inf has no valid step into W_inf";
+  return o;
+}
+
+// ------------------------------------------------------------ T.step_map
+
+/// A Lemma 5 step from the blocked configuration of a node, at a rational
+/// position s of its r2: grip V (on e_j) and W (its foot on e_k), track e_l.
+json step_query(Source& src) {
+  std::vector<Pt> verts = src.coin() ? gen_pythagorean_polygon(src) : gen_rational_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  StepGraph<Q> g(poly);
+  json q = {{"op", "reach"}, {"polygon", to_json(verts)}};
+  if (g.links().empty()) return q;
+  const StepLink<Q>& L = g.links()[src.pick(g.links().size())];
+  const auto& r2 = g.nodes()[*g.index(L.from)].r2;
+  Q s = r2.lo + (r2.hi - r2.lo) * gen_unit_parameter(src);
+  Pt V = poly.edge_point(L.from.j, s), W = foot(V, poly.edge_line(L.from.k));
+  q.update({{"i", L.from.j}, {"j", L.from.k}, {"k", L.to.k}, {"P", to_json(V)}, {"Q", to_json(W)}, {"sense", "ccw"},
+            {"from", {L.from.i, L.from.j, L.from.k}}});
+  if (V != W)
+    if (auto sense = sense_towards(Grip<Q>(poly, (long long)L.from.j, (long long)L.from.k, V, W), EventKind::blocked_j))
+      q["sense"] = *sense == Sense::ccw ? "ccw" : "cw";
+  return q;
+}
+
+/// The model (step_map.hpp) against the exact event simulation: the step is
+/// valid iff the simulated motion reaches the block (G at the finger on e_k),
+/// and then the simulated end position, sense and rotation equal the model's.
+Outcome check_step_map(const json& q) {
+  if (!q.contains("from")) return not_met("the polygon has no Lemma 5 step");
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  StepGraph<Q> g(poly);
+  const json& f = q.at("from");
+  EdgeTriple from{f[0].get<std::size_t>(), f[1].get<std::size_t>(), f[2].get<std::size_t>()};
+  EdgeTriple to{from.j, from.k, static_cast<std::size_t>(io::index_field(q, "k"))};
+  auto a = g.index(from);
+  if (!a) return not_met("from has no regions");
+  const StepLink<Q>* L = nullptr;
+  for (std::size_t li : g.nodes()[*a].out)
+    if (g.links()[li].to == to) L = &g.links()[li];
+  if (!L) return not_met("no such step");
+  Pt V = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
+  const RootSpan<Q> sigma = g.arc(*a, poly.edge_parameter(from.j, V));
+  std::optional<StepCondition> failed = failed_condition(*L, sigma, g.basis());
+  if (failed == StepCondition::in_r2) return not_met("V is not in r2: not a blocked configuration");
+  // The simulation.
+  std::string simulated;
+  std::optional<TrackingEvent<Q>> ev;
+  std::optional<Grip<Q>> grip;
+  if (V == W) {
+    simulated = "degenerate: the fixed fingers coincide";
+  } else {
+    grip.emplace(poly, (long long)from.j, (long long)from.k, V, W);
+    try {
+      ev = first_event(*grip, to.k, io::sense_field(q));
+      simulated = reaches(*ev, EventKind::blocked_j) ? "blocked" : std::string(event_name(ev->kind));
+    } catch (const InputError& e) {
+      if (e.code() != ErrorCode::not_on_edge) throw;
+      simulated = "the pusher starts off its edge";
+    }
+  }
+  const bool sim_valid = simulated == "blocked";
+  json w = {{"model", failed ? std::string(condition_name(*failed)) : std::string("valid")}, {"simulated", simulated},
+            {"sigma", sigma.text(g.basis())}};
+  Outcome o;
+  if (!failed && sim_valid) {
+    std::optional<Pose<Q>> end = blocked_pose(*grip, *ev);
+    if (!end) return not_met("the blocked pose is irrational (the simulation cannot give a rational end point)");
+    Pt Vp = end->to_body(W);
+    const RootSpan<Q> predicted = L->map(sigma);
+    const RootSpan<Q> simulated_arc = g.arc(*g.index(to), poly.edge_parameter(to.j, Vp));
+    const bool same_sense = sense_sign(io::sense_field(q)) == L->rotation.sense;
+    const bool same_rotation = sign_of(cross(*ev->rotation, L->rotation.z)) == 0 && sign_of(dot(*ev->rotation, L->rotation.z)) > 0;
+    w["predicted"] = predicted.text(g.basis());
+    w["simulated_end"] = simulated_arc.text(g.basis());
+    o = met(predicted == simulated_arc && poly.on_edge(to.j, Vp) && same_sense && same_rotation, w);
+    o.tags.push_back("valid");
+  } else {
+    o = met(failed.has_value() && !sim_valid, w);
+    o.tags.push_back(failed ? "invalid: " + std::string(condition_name(*failed)) : "invalid");
+  }
+  o.tags.push_back(g.basis().size() > 1 ? "irrational lengths" : "rational lengths");
+  return o;
+}
+
+// ------------------------------------------------------------ T.gait_agrees
+
+/// Rational-length polygons (every pose of a chain rational): tangential or
+/// Pythagorean, with a random start position.
+json gait_model_query(Source& src) {
+  std::vector<Pt> verts = src.coin() ? gen_tangential_polygon(src, 6) : gen_pythagorean_polygon(src, 5);
+  ConvexPolygon<Q> poly(verts);
+  StepGraph<Q> g(poly);
+  json q = {{"op", "robust"}, {"polygon", to_json(verts)}};
+  if (g.nodes().empty()) return q;
+  q["start"] = {{"node", src.pick(g.nodes().size())}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
+  return q;
+}
+
+/// The edge sequence of a chain of steps from node `a`: j, k, then each step's pusher edge.
+std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links) {
+  std::vector<std::size_t> seq = {g.nodes()[a].t.j, g.nodes()[a].t.k};
+  for (std::size_t li : links) seq.push_back(g.links()[li].to.k);
+  return seq;
+}
+
+/// Runs the robust four-finger gait from the blocked configuration of node a
+/// at sigma along `seq` for at most max_steps steps, in the sense `sense`.
+GaitResult<Q> gait_from(const StepGraph<Q>& g, std::size_t a, const Q& s, const std::vector<std::size_t>& seq,
+                        int sense, std::size_t max_steps) {
+  const auto& poly = g.polygon();
+  const EdgeTriple t = g.nodes()[a].t;
+  Pt V = poly.edge_point(t.j, s), W = foot(V, poly.edge_line(t.k));
+  AngleValue<Q> request = AngleValue<Q>::zero();
+  request.turns = 1000;
+  if (sense < 0) request = -request;
+  return run_gait(poly, seq, V, W, request, GaitMode::robust, max_steps);
+}
+
+bool one_sense(const StepGraph<Q>& g, const std::vector<std::size_t>& links) {
+  for (std::size_t li : links)
+    if (g.links()[li].rotation.sense != g.links()[links.front()].rotation.sense) return false;
+  return true;
+}
+
+/// From a start in W_inf (a cycle certificate's invariant interval) the gait
+/// along the cycle runs 100 steps; from a start in W_m minus W_{m+1} it makes
+/// exactly m blocked steps along the model's chain and fails at the next.
+Outcome check_gait_agrees(const json& q) {
+  if (!q.contains("start")) return not_met("no node with regions");
+  Decided d(q);
+  const std::size_t a = q.at("start").at("node").get<std::size_t>();
+  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  if (d.g.basis().size() > 1) return not_met("irrational edge lengths: the gait's poses are not all rational");
+  IntervalOps<Q> iops(d.g.basis());
+  SetOps<Q> ops = d.g.ops();
+  json w = {{"oracle", d.oracle()}};
+  if (d.robust() && d.res.cycle && d.res.cycle->positive_length) {
+    // Survivors: a rational point of the certificate's invariant interval, around the cycle.
+    const auto& c = *d.res.cycle;
+    const Interval<Q>& J = c.invariant;
+    if (J.lo.infinite || J.hi.infinite) return not_met("unbounded invariant interval");
+    RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
+    if (!iops.contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
+    auto s = d.g.parameter(c.start, x);
+    if (!s) return not_met("irrational start");
+    if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
+    std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
+    seq.resize(seq.size() - 2);  // the cycle returns to its start triple: the sequence is cyclic
+    GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, 100);
+    w["start"] = x.text(d.g.basis());
+    w["steps"] = r.steps.size();
+    w["reason"] = r.reason;
+    Outcome o = met(r.steps.size() == 100 && r.reason.rfind("step limit", 0) == 0, w);
+    o.tags.push_back("survives 100 steps");
+    return o;
+  }
+  // Dying: the start's level m (x in W_m, not in W_{m+1}) and the model's chain of m steps.
+  const StepNode<Q>& node = d.g.nodes()[a];
+  const Q s = node.r2.lo + (node.r2.hi - node.r2.lo) * lambda;
+  const RootSpan<Q> x0 = d.g.arc(a, s);
+  if (node.t.j != node.t.k && d.g.polygon().edge_point(node.t.j, s) == foot(d.g.polygon().edge_point(node.t.j, s), d.g.polygon().edge_line(node.t.k)))
+    return not_met("the start is at the corner: the two fixed fingers coincide (no grip)");
+  std::size_t m = 0;
+  while (m + 1 < d.res.W.size() && ops.contains(d.res.W[m + 1][a], x0)) ++m;
+  if (m + 1 == d.res.W.size() && !d.res.empty_round) return not_met("the start survives every computed round");
+  std::vector<std::size_t> links;
+  RootSpan<Q> x = x0;
+  std::size_t at = a;
+  for (std::size_t level = m; level > 0; --level) {
+    for (std::size_t li : d.g.nodes()[at].out) {
+      const StepLink<Q>& L = d.g.links()[li];
+      if (!iops.contains(L.domain, x) || !ops.contains(d.res.W[level - 1][d.g.target(li)], L.map(x))) continue;
+      links.push_back(li);
+      x = L.map(x);
+      at = d.g.target(li);
+      break;
+    }
+  }
+  if (links.size() != m) return not_met("model chain incomplete (a W set without a witness step)");
+  if (d.g.nodes()[at].out.empty()) return not_met("the chain ends at a triple without Lemma 5 steps");
+  links.push_back(d.g.nodes()[at].out.front());  // the step that must fail
+  if (!one_sense(d.g, links)) return not_met("the chain mixes senses (the gait turns one way)");
+  GaitResult<Q> r = gait_from(d.g, a, s, edge_sequence(d.g, a, links), d.g.links()[links.front()].rotation.sense, m + 1);
+  std::size_t blocked = 0;
+  for (const auto& st : r.steps) blocked += reaches(st.event, EventKind::blocked_j) ? 1 : 0;
+  const bool failed_last = !r.reached && r.reason.rfind("step limit", 0) != 0 && blocked == m;
+  w["start"] = x0.text(d.g.basis());
+  w["level"] = m;
+  w["gait_steps"] = r.steps.size();
+  w["reason"] = r.reason;
+  Outcome o = met(failed_last, w);
+  o.tags.push_back("dies where predicted");
+  return o;
+}
+
+}  // namespace
+
+std::vector<Claim> robust_claims() {
+  using E = Expectation;
+  std::vector<Claim> c;
+  c.push_back({"T.step_map", "simulated",
+               "the exact step map (|XV'| = |XV|, X the corner of e_j, e_k) and its five validity conditions agree "
+               "with the event simulation: valid iff the push blocks at the finger on e_k, at the predicted point",
+               "reach", E::holds, step_query, check_step_map, {"valid", "invalid: lands_in_r2", "invalid: pusher_start"}});
+  c.push_back({"T.theorem", "printed",
+               "a cycle of Lemma 5 links (Delta_Omega holding a positive distance) implies robust rotation: W_inf "
+               "holds an interval of positive length",
+               "robust", E::to_find_out, robust_query, [](const json& q) { return check_theorem(q, TheoremReading::printed); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.theorem", "printed_nonempty", "a cycle of Lemma 5 links implies W_inf non-empty (rotation by any "
+               "angle from some exact start)",
+               "robust", E::to_find_out, robust_query,
+               [](const json& q) { return check_theorem(q, TheoremReading::printed_nonempty); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.theorem", "chain",
+               "the fairest reading: a start from which Lemma 5's conditions hold with the actual distances at every "
+               "iteration until the triple repeats implies robust rotation",
+               "robust", E::to_find_out, robust_query, [](const json& q) { return check_theorem(q, TheoremReading::chain); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.theorem", "converse", "robust rotation implies a cycle of Lemma 5 links", "robust", E::to_find_out,
+               robust_query, [](const json& q) { return check_theorem(q, TheoremReading::converse); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.theorem", "chain_converse", "robust rotation implies the chain reading's hypothesis", "robust",
+               E::to_find_out, robust_query, [](const json& q) { return check_theorem(q, TheoremReading::chain_converse); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.corrected", "simple_cycle",
+               "robust iff some simple cycle of valid Lemma 5 steps has an invariant interval of positive length: its "
+               "lap map is the identity on a domain of positive length, or a reflection centred inside its domain",
+               "robust", E::to_find_out, robust_query, check_corrected, {"robust", "not robust"}});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.n_bound", "actual_chain",
+               "from W_inf, the chain taking the first valid step (l counterclockwise after k) into W_inf repeats a "
+               "triple within n iterations",
+               "robust", E::to_find_out, robust_query, [](const json& q) { return check_n_bound_actual(q, false); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.n_bound", "actual_cycle_length",
+               "the cycle that chain (first valid step into W_inf) enters has at most n triples", "robust",
+               E::to_find_out, robust_query, [](const json& q) { return check_n_bound_actual(q, true); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.gait_agrees", "model",
+               "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
+               "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",
+               "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
+  return c;
+}
+
+}  // namespace dexrot::support
