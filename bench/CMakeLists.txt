@@ -2,3 +2,7 @@
 # the machine they came from.
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE dexrot::support dexrot::io benchmark::benchmark_main)
+
+# The exact robust-rotation decision (StepGraph + survive, SPEC 2d) against n.
+add_executable(robust_bench robust_bench.cpp)
+target_link_libraries(robust_bench PRIVATE dexrot::core benchmark::benchmark_main)

@@ -90,7 +90,7 @@ class RootBasis {
     if (pos == 0) return -1;
     if (coeffs.size() > r_.size()) throw std::logic_error("RootSpan: coefficient outside its basis");
     // Mixed signs: bracket. Nonzero by linear independence, so this ends.
-    for (unsigned round = 0; round < 24; ++round) {
+    for (unsigned round = 0; round < 15; ++round) {  // up to 2^20 bits, then a loud logic_error (never a guess)
       FT lo(0), hi(0);
       for (std::size_t c = 0; c < coeffs.size(); ++c) {
         const int s = sign_of(coeffs[c]);
