@@ -180,6 +180,30 @@ int run_verify(const VerifyOptions& opts) {
     rows.push_back(std::move(row));
   }
 
+  // The headline table: one row per claim ID, its fairest reading first.
+  std::ostringstream head;
+  head << "| claim | fairest reading | verdict | why this reading | variants |\n|---|---|---|---|---|\n";
+  json headline_json = json::array();
+  for (const auto& h : support::headlines()) {
+    const Row* main = nullptr;
+    for (const auto& r : rows)
+      if (r.claim->label() == h.label) main = &r;
+    if (!main) continue;
+    std::string verdict = main->verdict;
+    if (main->verdict == "fails")
+      verdict = !main->claim->assesses_degeneracy        ? "fails (degeneracy not assessed)"
+                : main->tally.nondegenerate_failures > 0 ? "fails (non-degenerate witness)"
+                                                         : "fails only in degenerate cases";
+    std::string variants;
+    for (const auto& r : rows)
+      if (r.claim->id == main->claim->id && &r != main)
+        variants += (variants.empty() ? "" : "; ") + r.claim->reading + ": " + r.verdict;
+    head << "| " << main->claim->id << " | " << main->claim->reading << " | **" << verdict << "** | " << h.why << " | "
+         << (variants.empty() ? "-" : variants) << " |\n";
+    headline_json.push_back({{"claim", main->claim->id}, {"reading", main->claim->reading}, {"verdict", verdict},
+                             {"why", h.why}, {"variants", variants}});
+  }
+
   // The table.
   std::ostringstream md;
   md << "| claim | reading | expected | cases | hypothesis met | result | non-degenerate failures | sub-cases | "
@@ -214,7 +238,9 @@ int run_verify(const VerifyOptions& opts) {
                                 {"seconds", r.seconds}});
     if (r.verdict == "vacuous" || r.verdict == "error") exit_code = 1;
   }
+  if (!headline_json.empty()) std::cout << "Headline verdicts (the fairest reading of each claim):\n\n" << head.str() << "\nEvery reading:\n\n";
   std::cout << md.str();
+  report["headline"] = headline_json;
   if (!opts.report_dir.empty()) {
     std::filesystem::create_directories(opts.report_dir);
     // A picture of every counterexample written (dexrot draw).
@@ -234,7 +260,9 @@ int run_verify(const VerifyOptions& opts) {
     }
     if (!figures.str().empty()) md << "\n## Counterexamples, drawn\n\n" << figures.str();
     std::ofstream(std::filesystem::path(opts.report_dir) / "report.md")
-        << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n" << md.str();
+        << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n"
+        << "## Headline verdicts (the fairest reading of each claim)\n\n" << head.str() << "\n## Every reading\n\n"
+        << md.str();
     std::ofstream(std::filesystem::path(opts.report_dir) / "report.json") << report.dump(2) << '\n';
     std::cerr << "report written to " << opts.report_dir << "/report.md and report.json\n";
   }

@@ -31,10 +31,12 @@ const std::vector<std::string>& failing_labels() {
       "C2.1.direction [left_seen_from_G]",
       "C2.1.direction [left_seen_from_edge]",
       "grip.force_closure [printed_three_finger_grip]",
+      "grip.force_closure [force_only_polygon]",
       "L3.blocking [printed_literal]",
       "L3.blocking [towards_target]",
       "L3.blocking [towards_target_acute]",
       "L3.blocking [first_blocked]",
+      "L3.blocking [towards_any_blocked]",
       "L4.reach [towards_Q]",
       "L4.reach [any_blocked]",
       "L5.chain [any_pusher_start]",
@@ -50,6 +52,45 @@ const std::vector<std::string>& failing_labels() {
       "A.four_finger_gait [exact_acute]",
   };
   return labels;
+}
+
+const std::vector<Headline>& headlines() {
+  static const std::vector<Headline> h = {
+      {"L1.unique_motion [lemma1]", "the only reading"},
+      {"L1.concyclic [lemma1]", "the only reading"},
+      {"L1.printed_u [ccw_R]", "the printed formula with SPEC's counterclockwise rotation; with the printed matrix it fails too"},
+      {"C1.1.instant_centre [dual_numbers]", "the only reading"},
+      {"L2.circle [lemma2]", "the only reading"},
+      {"C2.1.direction [left_facing_push]",
+       "'left' seen facing along the pusher's force: the one reading that does not depend on where G lies"},
+      {"C2.1.rest_iff_concurrent [torque]", "the only reading"},
+      {"grip.force_closure [force_only_triangle]",
+       "section 1.1 defines force closure as exerting an arbitrary force, and section 2.1 grips a triangle"},
+      {"D1.regions [definition1]", "the definition"},
+      {"D2.distances [definition2]", "the definition"},
+      {"L3.blocking [towards_any_blocked]",
+       "the printed hypothesis (only A acute), the sense that brings G to the target, the printed conclusion (some "
+       "blocked configuration)"},
+      {"L4.reach [any_blocked]", "the printed conclusion: 'reaches a blocking configuration', any of the two"},
+      {"L5.chain [any_pusher_start]", "the printed hypotheses only (the pusher's start on e_l is not among them)"},
+      {"T.step_angle [sector_angle]", "the derived statement (SPEC)"},
+      {"T.n_bound [cycle_length]", "the iteration may start anywhere, so on the cycle it enters; the pre-period is the start's choice"},
+      {"T.step_map [simulated]", "the derived statement (SPEC 2c)"},
+      {"T.theorem [chain]",
+       "'possible to iterate the conditions in lemma 5 until there is a repetition', with the actual finger distances"},
+      {"T.corrected [simple_cycle]", "dexrot's corrected statement"},
+      {"T.gait_agrees [model]", "the mechanics against the model"},
+      {"S2.3.containing_triangle [printed]", "the printed sentence, 'minimal' read as inclusion-minimal (automatic)"},
+      {"A.four_finger_gait [failure_explained]",
+       "the robust mode requires the conditions of lemmas 3 and 5 at every step; every failure is a step outside them"},
+  };
+  return h;
+}
+
+const Headline* headline_of(const std::string& id) {
+  for (const auto& h : headlines())
+    if (h.label.rfind(id + " [", 0) == 0) return &h;
+  return nullptr;
 }
 
 bool found_failing(const Claim& claim) {

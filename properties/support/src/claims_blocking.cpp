@@ -186,7 +186,19 @@ Outcome check_distances(const json& q) {
 //                   below its height: the body reaches SOME blocked
 //                   configuration (at the target or at the other finger)
 //                   before a contact leaves - the lemma's printed conclusion.
-enum class L3Reading { printed_literal, towards_target, towards_target_acute, acute_any_blocked, first_blocked, first_blocked_acute };
+//  towards_any_blocked  the printed hypothesis (only A acute) with the sense
+//                   that brings G to the target and the printed conclusion
+//                   (some blocked configuration before a contact leaves): the
+//                   fairest reading of the text.
+enum class L3Reading {
+  printed_literal,
+  towards_target,
+  towards_target_acute,
+  acute_any_blocked,
+  towards_any_blocked,
+  first_blocked,
+  first_blocked_acute
+};
 
 /// Triangle ABC (e0 = AB, e1 = BC, e2 = CA) with angle A acute; P strictly
 /// inside AB, Q strictly inside CA, tracking on BC. The sense is random for
@@ -239,7 +251,8 @@ Outcome check_l3(const json& q, L3Reading reading) {
                {"angles", {angle_kind_name(kA), angle_kind_name(kB), angle_kind_name(kC)}}};
   std::vector<std::string> tags = {std::string("B ") + angle_kind_name(kB), std::string("C ") + angle_kind_name(kC)};
   EventKind want = EventKind::blocked_i;
-  bool any_blocked = reading == L3Reading::printed_literal || reading == L3Reading::acute_any_blocked;
+  bool any_blocked = reading == L3Reading::printed_literal || reading == L3Reading::acute_any_blocked ||
+                     reading == L3Reading::towards_any_blocked;
   if (reading == L3Reading::printed_literal) {
     if (!(sense == Sense::cw ? PQ2 < hB2 : PQ2 < hC2)) return not_met("height condition of the sense not met");
   } else {
@@ -257,6 +270,12 @@ Outcome check_l3(const json& q, L3Reading reading) {
   base["oracle"] = event_json(ev);
   Outcome o = met(holds, base);
   o.tags = tags;
+  // Degeneracies: a right angle, a start already blocked, an end in a tie.
+  std::vector<std::string> deg;
+  if (kB == AngleKind::right || kC == AngleKind::right) deg.push_back("right angle");
+  if (ev.start_blocked_i || ev.start_blocked_j) deg.push_back("start already blocked");
+  if (ev.kind == EventKind::tie) deg.push_back("events tie");
+  mark_degeneracies(o, deg);
   return o;
 }
 
@@ -307,6 +326,16 @@ Outcome check_l4(const json& q, bool any_blocked) {
                                                        {"oracle", event_json(*ev)}});
   o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  // Degeneracies: a finger on a vertex, |PQ| at an end of Delta, a start
+  // already blocked, an end in a tie, perpendicular or parallel edges.
+  std::vector<std::string> deg = polygon_degeneracies(poly);
+  for (const Pt& x : {P, Qp})
+    for (std::size_t v = 0; v < poly.size(); ++v)
+      if (x == poly.vertex(v)) deg.push_back("contact on a vertex");
+  if (d2 == r->delta12[0] || d2 == r->delta12[1]) deg.push_back("distance at an end of Delta");
+  if (ev->start_blocked_i || ev->start_blocked_j) deg.push_back("start already blocked");
+  if (ev->kind == EventKind::tie) deg.push_back("events tie");
+  mark_degeneracies(o, deg);
   return o;
 }
 
@@ -511,6 +540,11 @@ std::vector<Claim> blocking_claims() {
                "blocked configuration (at either finger) before a contact leaves",
                "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::acute_any_blocked); },
                [](const json& q) { return check_l3(q, L3Reading::acute_any_blocked); }, {"target P", "target Q"}});
+  c.push_back({"L3.blocking", "towards_any_blocked",
+               "A acute (the printed hypothesis), P, Q, tracking strictly inside, moving in the sense that brings G to "
+               "P (Q) with |PQ| < h_B (h_C): the body reaches a blocked configuration before a contact leaves",
+               "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::towards_any_blocked); },
+               [](const json& q) { return check_l3(q, L3Reading::towards_any_blocked); }, {"target P", "target Q"}});
   c.push_back({"L3.blocking", "first_blocked",
                "as towards_target, where the target configuration is the first blocked configuration of the motion: "
                "no contact leaves before it",
@@ -526,6 +560,8 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"L4.reach", "any_blocked",
                "as towards_Q, but reaching either blocked configuration (G at Q or at P) before a contact leaves counts",
                "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, true); }});
+  for (auto& x : c)
+    if (x.id == "L3.blocking" || x.id == "L4.reach") x.assesses_degeneracy = true;
   c.push_back({"L5.chain", "towards_next",
                "from the blocked configuration of (i,j,k) with |VW| in Delta_Omega and (a stated hypothesis Lemma 5 "
                "does not make) the pusher's start, the foot of G on e_l, on the closed e_l: fixing V, W and tracking "

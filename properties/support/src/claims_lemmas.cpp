@@ -124,6 +124,12 @@ Outcome check_printed_u(const json& q, PrintedReading which) {
                           {"oracle", {{"u", to_json(pose.u)}}}});
   if (which == PrintedReading::corrected) o.holds = keeps && u == pose.u;  // the same unique u as the core's
   if (sign_of(t) != 0) o.tags.push_back("t != 0");
+  std::vector<std::string> deg = polygon_degeneracies(g.polygon());
+  for (const Pt& x : {g.P(), g.Q()})
+    for (std::size_t v = 0; v < g.polygon().size(); ++v)
+      if (x == g.polygon().vertex(v)) deg.push_back("contact on a vertex");
+  if (t == 1 || t == -1) deg.push_back("quarter turn");
+  mark_degeneracies(o, deg);
   return o;
 }
 
@@ -177,7 +183,9 @@ Outcome check_lemma2(const json& q) {
 // C2.1.direction: the printed rule "clockwise iff the pusher lies left of the
 // perpendicular from G to its edge" under two readings of "left", and the
 // corrected rule; the motion sense is the sign of the pusher's torque about G.
-enum class DirectionReading { from_G, from_edge, corrected };
+// A third reading of "left": seen facing along the pusher's own force (from
+// the edge into the body), which fixes the direction whatever side G is on.
+enum class DirectionReading { from_G, from_edge, facing_push, corrected };
 
 struct PusherAt {
   Pt G, M, C;
@@ -199,13 +207,21 @@ PusherAt pusher_at(const json& q, const GripAt& ga, std::size_t k) {
 
 Outcome check_direction(const json& q, DirectionReading reading) {
   GripAt ga = grip_at(q);
-  PusherAt p = pusher_at(q, ga, k_of(q, ga.grip));
-  if (p.G == p.M) return not_met("G lies on the edge line: the perpendicular from G has no direction");
+  const std::size_t k = k_of(q, ga.grip);
+  PusherAt p = pusher_at(q, ga, k);
+  if (p.G == p.M && reading != DirectionReading::facing_push)
+    return not_met("G lies on the edge line: the perpendicular from G has no direction");
   int sense = sign_of(p.torque);
   if (sense == 0) return not_met("the pusher is at M: no motion (C2.1.rest_iff_concurrent)");
   bool holds;
   if (reading == DirectionReading::corrected) {
     holds = (sense > 0) == (p.s_C > p.s_M);  // ccw iff the pusher is ahead of M along the edge
+  } else if (reading == DirectionReading::facing_push) {
+    // The pusher's force is the plane image of the inward normal -n_k; the
+    // perpendicular from G onto the edge is the line through M along it.
+    Vec2<Q> w = -ga.pose.direction_to_plane(ga.grip.polygon().outward_normal(k));
+    bool left = sign_of(cross(w, p.C - p.M)) > 0;
+    holds = left == (sense < 0);  // printed: clockwise iff left
   } else {
     Vec2<Q> w = reading == DirectionReading::from_G ? p.M - p.G : p.G - p.M;
     bool left = sign_of(cross(w, p.C - p.G)) > 0;
@@ -215,7 +231,7 @@ Outcome check_direction(const json& q, DirectionReading reading) {
                           {"sense", sense > 0 ? "ccw" : "cw"}, {"sM", to_json(p.s_M)}, {"sC", to_json(p.s_C)},
                           {"G_inside_edge_halfplane", p.G_inside},
                           {"oracle", {{"G", to_json(p.G)}, {"M", to_json(p.M)}, {"sM", to_json(p.s_M)}}}});
-  o.tags.push_back(p.G_inside ? "G inside" : "G outside");
+  o.tags.push_back(p.G == p.M ? "G on the edge line" : p.G_inside ? "G inside" : "G outside");
   return o;
 }
 
@@ -296,6 +312,30 @@ Outcome check_three_finger_grip_printed(const json& q) {
   return o;
 }
 
+// The abstract's own definition (section 1.1): "force closure if an arbitrary
+// force can be exerted on the object through the set of contacts". Read with
+// forces only (no torque): the three contact forces (inward normals at P, Q
+// and M) positively span the plane, i.e. the three cross products of
+// consecutive normals have one strict sign. The paper's grip is a triangle's
+// (section 2.1: "for now, we restrict ourselves to triangles").
+Outcome check_three_finger_grip_forces(const json& q, bool triangles_only) {
+  auto [g, t, pose] = grip_at(q);
+  std::size_t k = k_of(q, g);
+  const auto& poly = g.polygon();
+  if (triangles_only && poly.size() != 3) return not_met("not a triangle (the paper's grip is a triangle's)");
+  auto st = tracking_state(g, k, pose);
+  if (!in_unit_interval(st.s_M)) return not_met("the tracking foot M is off e_k");
+  Vec2<Q> a = -pose.direction_to_plane(poly.outward_normal(g.i())), b = -pose.direction_to_plane(poly.outward_normal(g.j())),
+          c = -pose.direction_to_plane(poly.outward_normal(k));
+  const int s1 = sign_of(cross(a, b)), s2 = sign_of(cross(b, c)), s3 = sign_of(cross(c, a));
+  const bool spans = s1 != 0 && s1 == s2 && s2 == s3;
+  Outcome o = met(spans, {{"forces", to_json(std::vector<Vec2<Q>>{a, b, c})},
+                          {"cross_signs", {s1, s2, s3}},
+                          {"oracle", {{"M", to_json(st.M)}, {"G", to_json(st.G)}}}});
+  o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  return o;
+}
+
 }  // namespace
 
 std::vector<Claim> lemma_claims() {
@@ -315,6 +355,8 @@ std::vector<Claim> lemma_claims() {
                "corrected u = det(Rq1,q1)/det(q1,q2) Rq2 + det(Rq2,q2)/det(q2,q1) Rq1 keeps the contacts (and is the core's u)",
                "motion", E::holds, motion_query, [](const json& q) { return check_printed_u(q, PrintedReading::corrected); },
                {"t != 0"}});
+  for (auto& x : c)
+    if (x.id == "L1.printed_u") x.assesses_degeneracy = true;
   c.push_back({"C1.1.instant_centre", "dual_numbers", "the exact velocity (d/dt) of the body point at G is zero", "motion",
                E::holds, motion_query, check_instant_centre, {"X != G"}});
   c.push_back({"L2.circle", "lemma2",
@@ -328,6 +370,11 @@ std::vector<Claim> lemma_claims() {
                "clockwise iff the pusher is left of the perpendicular from G, seen from the edge towards G", "track",
                E::to_find_out, pusher_query, [](const json& q) { return check_direction(q, DirectionReading::from_edge); },
                {"G inside", "G outside"}});
+  c.push_back({"C2.1.direction", "left_facing_push",
+               "clockwise iff the pusher is left of the perpendicular from G, seen facing along the pusher's force "
+               "(from the edge into the body)",
+               "track", E::to_find_out, pusher_query,
+               [](const json& q) { return check_direction(q, DirectionReading::facing_push); }, {"G inside", "G outside"}});
   c.push_back({"C2.1.direction", "corrected",
                "counterclockwise iff the pusher is ahead of M along the edge (s_C > s_M), wherever G is", "track", E::holds,
                pusher_query, [](const json& q) { return check_direction(q, DirectionReading::corrected); },
@@ -337,6 +384,15 @@ std::vector<Claim> lemma_claims() {
   c.push_back({"grip.force_closure", "printed_three_finger_grip",
                "the three-finger equilibrium grip (P, Q, tracking finger at M) is force closure", "track", E::fails,
                [](Source& s) { return grip_query(s, "track", true); }, check_three_finger_grip_printed});
+  c.push_back({"grip.force_closure", "force_only_triangle",
+               "the paper's definition read with forces only: the three-finger grip of a triangle can exert an "
+               "arbitrary force (its three contact forces positively span the plane)",
+               "track", E::to_find_out, [](Source& s) { return grip_query(s, "track", true); },
+               [](const json& q) { return check_three_finger_grip_forces(q, true); }, {"triangle"}});
+  c.push_back({"grip.force_closure", "force_only_polygon",
+               "forces only, on any polygon: the three contact forces of the grip positively span the plane", "track",
+               E::to_find_out, [](Source& s) { return grip_query(s, "track", true); },
+               [](const json& q) { return check_three_finger_grip_forces(q, false); }});
   c.push_back({"grip.force_closure", "k3_never", "no 3 frictionless contacts are force closure (certificate checked)",
                "force_closure", E::holds, [](Source& s) { return contacts_query(s, 3); }, check_three_never, {"rank 3"}});
   c.push_back({"grip.force_closure", "k4_sometimes",

@@ -64,6 +64,18 @@ const std::vector<Claim>& all_claims();
 bool found_failing(const Claim& claim);
 /// The labels of every reading found failing.
 const std::vector<std::string>& failing_labels();
+
+/// The headline reading of each claim ID: its fairest reading (SPEC 2b: the
+/// most charitable reading consistent with the text), with why it is the
+/// fairest. Every other reading of the ID is a variant. proofs/MODEL.md
+/// section 15 explains each choice.
+struct Headline {
+  std::string label;  ///< "ID [reading]"
+  std::string why;
+};
+const std::vector<Headline>& headlines();
+/// The headline of a claim ID, or nullptr.
+const Headline* headline_of(const std::string& id);
 const Claim* find_claim(const std::string& id, const std::string& reading);
 
 /// Runs one generated case: draws a query from `src`, checks it. An InputError
