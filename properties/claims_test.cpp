@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <set>
 
@@ -65,8 +67,22 @@ TEST_P(ClaimTest, AsFound) {
       tally.add(run_case(claim, src));
     }
     EXPECT_GT(tally.hypothesis, 0u) << "vacuous: no case met the hypothesis";
-    EXPECT_GT(tally.failures, 0u) << claim.label() << " was expected to fail (see proofs/MODEL.md) but held on "
-                                  << tally.hypothesis << " cases";
+    if (tally.failures == 0) {
+      // A rare failure: the budget missed it, so the committed counterexample
+      // (its recorded choices, replayed through the generator) must still fail.
+      namespace fs = std::filesystem;
+      fs::path entry = fs::path(DEXROT_CORPUS_DIR) / "counterexamples" / claim.id / (claim.reading + ".json");
+      ASSERT_TRUE(fs::exists(entry)) << claim.label() << " held on " << tally.hypothesis
+                                     << " cases and has no corpus entry to replay";
+      std::ifstream in(entry);
+      json e = json::parse(in);
+      ReplaySource src(e.at("found_by").at("choices").get<std::vector<std::uint64_t>>());
+      Outcome o = run_case(claim, src);
+      EXPECT_TRUE(o.hypothesis && !o.holds) << claim.label() << " was expected to fail (see proofs/MODEL.md) but held on "
+                                            << tally.hypothesis << " cases and on its corpus entry " << entry;
+      std::cout << "[ claim    ] " << claim.label() << ": no failure in " << n
+                << " cases (a rare failure); its corpus entry still fails\n";
+    }
   }
   report(claim, tally);
 }

@@ -141,7 +141,8 @@ int run_verify(const VerifyOptions& opts) {
     auto start = std::chrono::steady_clock::now();
     // The first few failures; each is shrunk and the smallest result is kept.
     std::vector<std::pair<support::Choices, std::size_t>> failures, clean_failures;
-    for (std::size_t c = 0; c < opts.cases; ++c) {
+    const std::size_t cases = opts.cases * claim.case_factor;
+    for (std::size_t c = 0; c < cases; ++c) {
       support::PrngSource src(support::case_seed(opts.seed, claim.label(), c));
       try {
         Outcome o = support::run_case(claim, src);
@@ -153,9 +154,9 @@ int run_verify(const VerifyOptions& opts) {
         row.error = std::string("case ") + std::to_string(c) + ": " + e.what();
         break;
       }
-      if (opts.progress && tty && (c % 25 == 0 || c + 1 == opts.cases))
+      if (opts.progress && tty && (c % 25 == 0 || c + 1 == cases))
         std::cerr << "\r[" << n + 1 << "/" << selected.size() << "] " << claim.label() << "  " << c + 1 << "/"
-                  << opts.cases << "   " << std::flush;
+                  << cases << "   " << std::flush;
     }
     row.verdict = row.error.empty() ? row.tally.verdict(claim) : "error";
     if (!failures.empty() && !opts.corpus_dir.empty()) {

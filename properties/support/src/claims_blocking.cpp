@@ -167,6 +167,102 @@ Outcome check_distances(const json& q) {
                               {"oracle", {{"delta12", to_json(r.delta12)}, {"delta23", to_json(r.delta23)}}}});
 }
 
+// -------------------------------------------- D1.acute_exists (section 2.3)
+
+/// "In particular, r1, r2 and r3 exist if e_i, e_j is acute": the wedge of
+/// lines e_i, e_j that holds the polygon has an acute angle at their corner.
+bool acute_pair(const ConvexPolygon<Q>& poly, std::size_t i, std::size_t j) {
+  if (poly.edges_parallel(i, j)) return false;
+  Pt X = intersect(poly.edge_line(i), poly.edge_line(j));
+  auto ray = [&](std::size_t e) {
+    return sign_of(poly.edge_parameter(e, X)) <= 0 ? poly.direction(e) : Vec2<Q>(-poly.direction(e));
+  };
+  return sign_of(dot(ray(i), ray(j))) > 0;
+}
+
+enum class AcuteReading { ordered_some_k, ordered_every_k, unordered_some_k };
+
+json acute_query(Source& src) {
+  PolygonFamily f;
+  std::vector<Pt> verts = gen_rational_polygon(src, &f);
+  return {{"op", "decide"}, {"polygon", to_json(verts)}, {"family", family_name(f)}};
+}
+
+Outcome check_acute_exists(const json& q, AcuteReading reading) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  const std::size_t n = poly.size();
+  auto exists = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return blocking_regions(poly, (long long)i, (long long)j, (long long)k).has_value();
+  };
+  std::size_t pairs = 0;
+  json failing = nullptr;
+  for (std::size_t i = 0; i < n && failing.is_null(); ++i)
+    for (std::size_t j = 0; j < n && failing.is_null(); ++j) {
+      if (i == j || !acute_pair(poly, i, j)) continue;
+      ++pairs;
+      bool some = false, every = true;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k == i || k == j) continue;
+        bool e = exists(i, j, k) || (reading == AcuteReading::unordered_some_k && exists(j, i, k));
+        some = some || e;
+        every = every && e;
+      }
+      bool ok = reading == AcuteReading::ordered_every_k ? every : some;
+      if (!ok) failing = {i, j};
+    }
+  if (pairs == 0) return not_met("no pair of edges with an acute wedge");
+  Outcome o = met(failing.is_null(), {{"acute_pairs", pairs}, {"failing_pair", failing},
+                                      {"oracle", {{"triples", RegionGraph<Q>(poly).nodes().size()}}}});
+  o.tags.push_back(n == 3 ? "triangle" : "polygon");
+  mark_degeneracies(o, polygon_degeneracies(poly));
+  return o;
+}
+
+// ------------------------------ L3.blocked_mechanics (the meaning of "blocked")
+
+/// A blocked configuration of a region triple: V at fraction lambda of r2.
+json blocked_query(Source& src) {
+  std::vector<Pt> verts = gen_polygon(src);
+  ConvexPolygon<Q> poly(verts);
+  json q = {{"op", "regions"}, {"polygon", to_json(verts)}, {"i", 0}, {"j", 1}, {"k", 2}};
+  if (auto t = gen_region_triple(src, poly, true))
+    q.update({{"i", t->i}, {"j", t->j}, {"k", t->k}});
+  q["lambda"] = to_json(gen_unit_parameter(src));
+  return q;
+}
+
+/// "Blocked, i.e. f_3 can no longer cause motion by pushing": at the Definition
+/// 1 configuration (fingers P on e_i, V on e_j, W on e_k, force lines
+/// concurrent at V) a push of the pusher at W along -n_k is resisted by the
+/// two fixed frictionless fingers with compressive forces: alpha (-n_i) +
+/// beta (-n_j) = n_k has alpha, beta >= 0 (torques balance at V by
+/// concurrency). A negative reaction means the body leaves that finger.
+Outcome check_blocked_mechanics(const json& q) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
+  auto r = blocking_regions(poly, i, j, k);
+  if (!r) return not_met("no candidate blocking regions for (i, j, k)");
+  if (poly.edges_parallel(std::size_t(i), std::size_t(j))) return not_met("e_i parallel to e_j");
+  Q lambda = io::rational_field<Q>(q, "lambda");
+  Pt V = region_point(poly, *r, lambda);
+  Pt P = foot(V, poly.edge_line(std::size_t(i))), W = foot(V, poly.edge_line(std::size_t(k)));
+  Vec2<Q> a = -poly.outward_normal(std::size_t(i)), b = -poly.outward_normal(std::size_t(j)),
+          c = -poly.outward_normal(std::size_t(k));
+  bool concurrent = sign_of(cross(a, V - P)) == 0 && sign_of(cross(c, V - W)) == 0;
+  Q D = cross(a, b);
+  Q alpha = cross(Vec2<Q>(-c), b) / D, beta = cross(a, Vec2<Q>(-c)) / D;
+  Outcome o = met(concurrent && sign_of(alpha) >= 0 && sign_of(beta) >= 0,
+                  {{"V", to_json(V)}, {"alpha", to_json(alpha)}, {"beta", to_json(beta)},
+                   {"oracle", {{"exists", true}, {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}}}}});
+  o.tags.push_back(sign_of(alpha) < 0 ? "P would pull" : sign_of(beta) < 0 ? "V would pull" : "compressive");
+  std::vector<std::string> deg = polygon_degeneracies(poly);
+  if (P == V || V == W) deg.push_back("two fingers coincide");
+  if (lambda == 0 || lambda == 1) deg.push_back("start at an end of r2");
+  if (sign_of(alpha) == 0 || sign_of(beta) == 0) deg.push_back("a zero reaction");
+  mark_degeneracies(o, deg);
+  return o;
+}
+
 // ------------------------------------------------------------------- L3
 
 // Lemma 3 reads: the triangle "reaches a configuration in which it is blocked".
@@ -522,6 +618,23 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"D2.distances", "definition2",
                "Delta_{r1,r2}, Delta_{r2,r3} are the closed ranges of dist(V, e_i), dist(V, e_k) over r2", "regions",
                E::holds, regions_query, check_distances});
+  c.push_back({"D1.acute_exists", "ordered_some_k",
+               "'r1, r2, r3 exist if e_i, e_j is acute': for every ordered pair (i, j) whose wedge is acute, some k "
+               "gives regions for (i, j, k)",
+               "decide", E::to_find_out, acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::ordered_some_k); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"D1.acute_exists", "ordered_every_k", "as ordered_some_k, for every k", "decide", E::to_find_out,
+               acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::ordered_every_k); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"D1.acute_exists", "unordered_some_k",
+               "for every acute pair {i, j}, some k gives regions for (i, j, k) or (j, i, k)", "decide", E::to_find_out,
+               acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::unordered_some_k); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"L3.blocked_mechanics", "compressive_reactions",
+               "'blocked, i.e. f_3 can no longer cause motion by pushing': at every blocked configuration the push is "
+               "resisted by the two fixed frictionless fingers with compressive forces",
+               "regions", E::to_find_out, blocked_query, check_blocked_mechanics, {"compressive"}});
+  c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocking", "printed_literal",
                "A acute, P, Q, tracking strictly inside: clockwise with |PQ| < h_B, or counterclockwise with |PQ| < h_C, "
                "reaches a blocked configuration before a contact leaves",

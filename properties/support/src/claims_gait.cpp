@@ -10,6 +10,8 @@
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/containing.hpp"
+#include "dexrot/survival.hpp"
 
 namespace dexrot::support {
 
@@ -148,6 +150,85 @@ Outcome check_gait(const json& q, GaitReading reading) {
   return o;
 }
 
+// ----------------------------------------- S2.3.polygon_gait (section 2.3)
+
+/// "The algorithm developed for a triangle generalizes to polygons" through a
+/// containing triangle T (three edge lines of the polygon). A start that is
+/// safe for T itself (in a cycle certificate's invariant interval of T's
+/// survival sets, core/survival.hpp), on T's cycle of edges read as the
+/// polygon's edges: the gait on the polygon runs 100 steps. Rational edge
+/// directions (Pythagorean polygons) keep every pose rational.
+struct PolygonGait {
+  json query;  ///< the gait query, or null when the hypothesis fails
+  std::string why;
+};
+
+PolygonGait polygon_gait(const std::vector<Pt>& verts, std::size_t which, const Q& lambda) {
+  ConvexPolygon<Q> poly(verts);
+  if (poly.size() < 4) return {nullptr, "a triangle is its own containing triangle"};
+  auto tris = containing_triangles(poly);
+  if (tris.empty()) return {nullptr, "no containing triangle (a parallelogram)"};
+  const EdgeTriangle<Q>& T = tris[which % tris.size()];
+  ConvexPolygon<Q> tri(std::vector<Pt>(T.vertices.begin(), T.vertices.end()));
+  const std::array<std::size_t, 3> edge_of = {T.edges[1], T.edges[2], T.edges[0]};  // T's edge e -> the polygon's edge
+  StepGraph<Q> g(tri);
+  SurvivalResult<Q> res = survive(g);
+  if (!res.cycle || !res.cycle->positive_length) return {nullptr, "the containing triangle itself is not robust"};
+  const auto& c = *res.cycle;
+  const Interval<Q>& J = c.invariant;
+  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
+  if (!IntervalOps<Q>(g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
+  auto s = g.parameter(c.start, x);
+  if (!s) return {nullptr, "an irrational start"};
+  const EdgeTriple t = g.nodes()[c.start].t;
+  Pt V = tri.edge_point(t.j, *s), W = foot(V, tri.edge_line(t.k));
+  std::vector<std::size_t> seq = {edge_of[t.j], edge_of[t.k]};
+  for (std::size_t li : c.links) seq.push_back(edge_of[g.links()[li].to.k]);
+  seq.resize(c.links.size());  // the cycle returns to its start triple: the sequence is cyclic
+  AngleValue<Q> request = AngleValue<Q>::zero();
+  request.turns = 1000;
+  if (g.links()[c.links.front()].rotation.sense < 0) request = -request;
+  json q = {{"op", "gait"}, {"polygon", to_json(verts)}, {"edges", seq}, {"P", to_json(V)}, {"Q", to_json(W)},
+            {"angle", angle_json(request)}, {"mode", "robust"}, {"max_steps", 100},
+            {"triangle", which % tris.size()}, {"lambda", to_json(lambda)}};
+  return {q, ""};
+}
+
+json polygon_gait_query(Source& src) {
+  std::vector<Pt> verts = gen_pythagorean_polygon(src, 7);
+  std::size_t which = src.pick(8);
+  Q lambda = gen_unit_parameter(src, 24);
+  PolygonGait pg = polygon_gait(verts, which, lambda);
+  if (pg.query.is_null())
+    return {{"op", "gait"}, {"polygon", to_json(verts)}, {"triangle", which}, {"lambda", to_json(lambda)}};
+  return pg.query;
+}
+
+Outcome check_polygon_gait(const json& q) {
+  PolygonGait pg = polygon_gait(io::polygon_field<Q>(q).vertices(), io::require_field(q, "triangle").get<std::size_t>(),
+                                io::rational_field<Q>(q, "lambda"));
+  if (pg.query.is_null()) return not_met(pg.why);
+  if (pg.query != q) return not_met("the query is not the construction of its triangle and lambda");
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  const json& e = q.at("edges");
+  Pt P = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
+  const bool on = poly.on_edge(e[0].get<std::size_t>(), P) && poly.on_edge(e[1].get<std::size_t>(), W);
+  Outcome o;
+  if (!on) {  // the triangle's safe start is not on the polygon's (shorter) edges
+    o = met(false, {{"problem", "the triangle's safe start lies off the polygon's edges"},
+                    {"oracle", {{"error_code", "not_on_edge"}}}});
+    o.tags.push_back("start off the polygon");
+  } else {
+    json answer = io::answer(q);
+    if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+    const std::string reason = answer.value("reason", "");
+    o = met(reason.rfind("step limit", 0) == 0, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});
+    o.tags.push_back(reason.rfind("step limit", 0) == 0 ? "100 steps" : "dies");
+  }
+  mark_degeneracies(o, polygon_degeneracies(poly));
+  return o;
+}
+
 }  // namespace
 
 std::vector<Claim> gait_claims() {
@@ -170,6 +251,12 @@ std::vector<Claim> gait_claims() {
                "distance outside Lemma 5's Delta_Omega",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::robust_acute); },
                [](const json& q) { return check_gait(q, GaitReading::failure_explained); }});
+  c.push_back({"S2.3.polygon_gait", "triangle_safe_start",
+               "the triangle algorithm on a polygon through a containing triangle: from a start that is safe for the "
+               "containing triangle (its survival sets), the gait along the triangle's cycle of edges runs 100 steps "
+               "on the polygon",
+               "gait", E::to_find_out, polygon_gait_query, check_polygon_gait});
+  c.back().assesses_degeneracy = true;
   return c;
 }
 

@@ -204,7 +204,12 @@ std::array<Pt, 3> sorted_vertices(const EdgeTriangle<Q>& t) {
 // minimal containing triangles" read as a strict increase; otherwise as
 // "never fewer". Minimal is by inclusion (containing.hpp), so the minimal
 // count is the count; both are reported.
-Outcome check_more_edges(const json& q, bool strict) {
+std::size_t least_area_count(const std::vector<EdgeTriangle<Q>>& tris) {
+  return static_cast<std::size_t>(std::count_if(tris.begin(), tris.end(), [](const EdgeTriangle<Q>& t) { return t.least_area; }));
+}
+
+/// `area`: "minimal" read as least area among the containing edge-triangles.
+Outcome check_more_edges(const json& q, bool strict, bool area = false) {
   ConvexPolygon<Q> cut = io::polygon_field<Q>(q);
   long long k = io::index_field(q, "uncut");
   cut.check_index(k, "uncut");
@@ -225,8 +230,9 @@ Outcome check_more_edges(const json& q, bool strict) {
   for (const auto& t : tris_cut) kept.push_back(sorted_vertices(t));
   bool all_kept = true;
   for (const auto& t : tris) all_kept = all_kept && std::find(kept.begin(), kept.end(), sorted_vertices(t)) != kept.end();
-  std::size_t k0 = minimal_count(tris), k1 = minimal_count(tris_cut);
-  bool holds = strict ? k1 > k0 : (k1 >= k0 && all_kept);
+  std::size_t k0 = area ? least_area_count(tris) : minimal_count(tris),
+              k1 = area ? least_area_count(tris_cut) : minimal_count(tris_cut);
+  bool holds = strict ? k1 > k0 : (k1 >= k0 && (area || all_kept));
   Outcome o = met(holds, {{"uncut_polygon", to_json(v)},
                           {"minimal_count", k0},
                           {"count", tris.size()},
@@ -268,6 +274,15 @@ std::vector<Claim> polygon_claims() {
                "containing_triangles", E::holds, corner_cut_query,
                [](const json& q) { return check_more_edges(q, false); },
                {"parallelogram (not rectangle)", "rectangle", "triangle", "n >= 5", "more minimal"}});
+  c.push_back({"S2.3.containing_triangle", "least_area_more_edges_more",
+               "'minimal' read as least area among the containing edge-triangles: cutting one corner strictly "
+               "increases their number",
+               "containing_triangles", E::to_find_out, corner_cut_query,
+               [](const json& q) { return check_more_edges(q, true, true); }, {"n >= 5"}});
+  c.push_back({"S2.3.containing_triangle", "least_area_not_fewer",
+               "'minimal' read as least area: cutting one corner never decreases their number", "containing_triangles",
+               E::to_find_out, corner_cut_query, [](const json& q) { return check_more_edges(q, false, true); },
+               {"n >= 5"}});
   return c;
 }
 

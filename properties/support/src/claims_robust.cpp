@@ -401,6 +401,7 @@ std::vector<Claim> robust_claims() {
                "the cycle that chain (first valid step into W_inf) enters has at most n triples", "robust",
                E::to_find_out, robust_query, [](const json& q) { return check_n_bound_actual(q, true); }});
   c.back().assesses_degeneracy = true;
+  c.back().case_factor = 10;  // about 1 failure in 1700 cases
   c.push_back({"T.gait_agrees", "model",
                "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
                "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",

@@ -50,6 +50,9 @@ struct Claim {
   std::vector<std::string> required_tags = {};
   /// The check fills Outcome::degeneracies (else: "not assessed").
   bool assesses_degeneracy = false;
+  /// verify runs this many times its case count for this reading (rare
+  /// failures: the corpus must find them deterministically).
+  std::size_t case_factor = 1;
 
   std::string label() const { return id + " [" + reading + "]"; }
 };
