@@ -55,6 +55,7 @@ const std::vector<std::string>& failing_labels() {
       "S2.3.polygon_gait [triangle_safe_start]",
       "S2.3.containing_triangle [printed]",
       "S2.3.containing_triangle [more_edges_more_triangles]",
+      "A.finger_bound [four_finger_bounded]",
       "A.four_finger_gait [robust_acute]",
       "A.four_finger_gait [robust_any]",
       "A.four_finger_gait [exact_acute]",
@@ -94,6 +95,8 @@ const std::vector<Headline>& headlines() {
       {"S2.3.containing_triangle [printed]", "the printed sentence, 'minimal' read as inclusion-minimal (automatic)"},
       {"S2.3.polygon_gait [triangle_safe_start]",
        "the triangle algorithm's own safe starts (its survival sets), carried to the polygon by its containing triangle"},
+      {"A.finger_bound [four_finger_bounded]",
+       "'to bound the finger motions, we use a four finger hand', on the gait's own safe starts"},
       {"A.four_finger_gait [failure_explained]",
        "the robust mode requires the conditions of lemmas 3 and 5 at every step; every failure is a step outside them"},
   };

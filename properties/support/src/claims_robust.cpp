@@ -248,10 +248,18 @@ Outcome check_step_map(const json& q) {
 
 // ------------------------------------------------------------ T.gait_agrees
 
-/// Rational-length polygons (every pose of a chain rational): tangential or
-/// Pythagorean, with a random start position.
+/// Rational-length polygons (every pose of a chain rational): tangential,
+/// Pythagorean or rectangles, with a random start position.
 json gait_model_query(Source& src) {
-  std::vector<Pt> verts = src.coin() ? gen_tangential_polygon(src, 6) : gen_pythagorean_polygon(src, 5);
+  std::vector<Pt> verts;
+  switch (src.pick(3)) {
+    case 0: verts = gen_tangential_polygon(src, 6); break;
+    case 1: verts = gen_pythagorean_polygon(src, 5); break;
+    default: {  // rectangles, half of them squares (robust: an identity lap)
+      Q w(1 + src.range(0, 3)), h = src.coin() ? w : Q(1 + src.range(0, 3));
+      verts = {Pt(Q(0), Q(0)), Pt(w, Q(0)), Pt(w, h), Pt(Q(0), h)};
+    }
+  }
   ConvexPolygon<Q> poly(verts);
   StepGraph<Q> g(poly);
   json q = {{"op", "robust"}, {"polygon", to_json(verts)}};
@@ -357,6 +365,55 @@ Outcome check_gait_agrees(const json& q) {
   return o;
 }
 
+// ------------------------------------------------------------ A.finger_bound
+
+/// "To bound the finger motions, we use a four finger hand." From a safe start
+/// (a rational point of a cycle certificate's invariant interval) the gait's
+/// body-frame state repeats after L steps (one lap for an identity lap, two for
+/// a reflection), so the plane pose after kL steps is T_L^k, T_L the composed
+/// plane pose of the first L steps (each step's pose maps the body at its end
+/// to the plane frame at its start). The fingers' plane positions stay bounded
+/// iff T_L is not a pure translation by a nonzero vector (a rotation about a
+/// point, or the identity, keeps every orbit bounded).
+Outcome check_finger_bound(const json& q) {
+  if (!q.contains("start")) return not_met("no node with regions");
+  Decided d(q);
+  if (d.g.basis().size() > 1) return not_met("irrational edge lengths: the gait's poses are not all rational");
+  if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
+  const auto& c = *d.res.cycle;
+  if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
+  const Interval<Q>& J = c.invariant;
+  if (J.lo.infinite || J.hi.infinite) return not_met("unbounded invariant interval");
+  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
+  if (!IntervalOps<Q>(d.g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
+  auto s = d.g.parameter(c.start, x);
+  if (!s) return not_met("irrational start");
+  const bool one_lap = c.lap(x) == x;  // identity lap, or the reflection's centre
+  const std::size_t L = c.links.size() * (one_lap ? 1 : 2);
+  std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
+  seq.resize(seq.size() - 2);
+  GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, L);
+  if (r.steps.size() != L) return not_met("the gait stopped before one period: " + r.reason);
+  Pose<Q> T = Pose<Q>::identity();
+  for (const auto& st : r.steps) {
+    Grip<Q> grip(d.g.polygon(), (long long)st.fixed_first.edge, (long long)st.fixed_second.edge, st.fixed_first.point,
+                 st.fixed_second.point);
+    std::optional<Pose<Q>> p = blocked_pose(grip, st.event);
+    if (!p) return not_met("an irrational blocked pose");
+    T = Pose<Q>{T.R * p->R, T.R.apply(p->u) + T.u};  // T_{s+1}(x) = T_s(p(x))
+  }
+  const bool translation = T.R == Rotation<Q>{};
+  const bool drifts = translation && !(sign_of(T.u.x) == 0 && sign_of(T.u.y) == 0);
+  Outcome o = met(!drifts, {{"period_steps", L},
+                            {"R", {to_json(T.R.c), to_json(T.R.s)}},
+                            {"u", to_json(T.u)},
+                            {"oracle", d.oracle()}});
+  o.tags.push_back(drifts ? "drifts" : translation ? "periodic" : "turns about a point");
+  mark_degeneracies(o, polygon_degeneracies(d.poly));
+  return o;
+}
+
 }  // namespace
 
 std::vector<Claim> robust_claims() {
@@ -406,6 +463,11 @@ std::vector<Claim> robust_claims() {
                "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
                "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",
                "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
+  c.push_back({"A.finger_bound", "four_finger_bounded",
+               "along the four-finger gait from a safe start the fingers' plane positions stay in a bounded set (the "
+               "body's plane pose after one period of the gait is not a nonzero translation)",
+               "robust", E::to_find_out, gait_model_query, check_finger_bound});
+  c.back().assesses_degeneracy = true;
   return c;
 }
 
