@@ -180,7 +180,7 @@ bool acute_pair(const ConvexPolygon<Q>& poly, std::size_t i, std::size_t j) {
   return sign_of(dot(ray(i), ray(j))) > 0;
 }
 
-enum class AcuteReading { ordered_some_k, ordered_every_k, unordered_some_k };
+enum class AcuteReading { ordered_some_k, ordered_every_k, unordered_some_k, corner_some_k };
 
 json acute_query(Source& src) {
   PolygonFamily f;
@@ -199,18 +199,21 @@ Outcome check_acute_exists(const json& q, AcuteReading reading) {
   for (std::size_t i = 0; i < n && failing.is_null(); ++i)
     for (std::size_t j = 0; j < n && failing.is_null(); ++j) {
       if (i == j || !acute_pair(poly, i, j)) continue;
+      const bool adjacent = j == (i + 1) % n || i == (j + 1) % n;
+      if (reading == AcuteReading::corner_some_k && !adjacent) continue;  // an acute corner of the polygon
       ++pairs;
       bool some = false, every = true;
       for (std::size_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
-        bool e = exists(i, j, k) || (reading == AcuteReading::unordered_some_k && exists(j, i, k));
+        bool either = reading == AcuteReading::unordered_some_k || reading == AcuteReading::corner_some_k;
+        bool e = exists(i, j, k) || (either && exists(j, i, k));
         some = some || e;
         every = every && e;
       }
       bool ok = reading == AcuteReading::ordered_every_k ? every : some;
       if (!ok) failing = {i, j};
     }
-  if (pairs == 0) return not_met("no pair of edges with an acute wedge");
+  if (pairs == 0) return not_met(reading == AcuteReading::corner_some_k ? "no acute corner" : "no pair of edges with an acute wedge");
   Outcome o = met(failing.is_null(), {{"acute_pairs", pairs}, {"failing_pair", failing},
                                       {"oracle", {{"triples", RegionGraph<Q>(poly).nodes().size()}}}});
   o.tags.push_back(n == 3 ? "triangle" : "polygon");
@@ -629,6 +632,11 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"D1.acute_exists", "unordered_some_k",
                "for every acute pair {i, j}, some k gives regions for (i, j, k) or (j, i, k)", "decide", E::to_find_out,
                acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::unordered_some_k); }});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"D1.acute_exists", "corner_some_k",
+               "for every acute corner of the polygon (adjacent edges e_i, e_j), some k gives regions for (i, j, k) or "
+               "(j, i, k)",
+               "decide", E::to_find_out, acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::corner_some_k); }});
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "compressive_reactions",
                "'blocked, i.e. f_3 can no longer cause motion by pushing': at every blocked configuration the push is "
