@@ -13,7 +13,7 @@ set(DEXROT_FUZZ_HARNESSES
     claims_events     # D1, D2, L3 first_blocked_acute / acute_any_blocked, L5, T.step_angle
     claims_polygon    # S2.3 corrected / not fewer, T.n_bound cycle_length
     claims_gait       # A.four_finger_gait failure_explained
-    claims_robust     # T.step_map, T.corrected, T.theorem converses, T.n_bound actual_cycle_length, T.gait_agrees
+    claims_robust     # T.step_map, T.corrected, T.theorem converses, T.gait_agrees, L5.chain towards_next
     backend_diff      # mpq_rational against cpp_rational, every op
     float_diff        # exact against plain double (float_model.hpp)
 )

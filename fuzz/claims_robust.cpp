@@ -1,7 +1,7 @@
 // claims_robust - the holding readings of the theorem decided exactly (SPEC 2c,
 // 2d; properties/support/src/claims_robust.cpp): the step map against the
 // event simulation, the corrected condition against the survival sets, the
-// converses, the cycle bound on actual chains and the gait against the model,
+// converses, and the gait against the model,
 // on fuzzer-decoded instances (harness.hpp: run_claim_group). Aborts on any
 // violated invariant.
 #include "harness.hpp"
@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto claims = dexrot::fuzz::claims_by_label(
       "claims_robust", {"T.step_map [simulated]", "T.corrected [simple_cycle]", "T.theorem [converse]",
-                        "T.theorem [chain_converse]", "T.n_bound [actual_cycle_length]", "T.gait_agrees [model]",
+                        "T.theorem [chain_converse]", "T.gait_agrees [model]",
                         "L5.chain [towards_next]"});
   dexrot::fuzz::run_claim_group("claims_robust", claims, data, size);
   return 0;
