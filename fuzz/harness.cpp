@@ -37,6 +37,8 @@ std::vector<const Claim*> claims_by_label(std::string_view harness, std::initial
     for (const auto& c : support::all_claims())
       if (c.label() == label) found = &c;
     if (!found) fail(harness, std::string("no claim is labelled \"") + label + "\" any more: update the harness's list");
+    if (support::found_failing(*found))
+      fail(harness, std::string("\"") + label + "\" is registered as failing (claims.cpp): a harness runs holding readings only");
     out.push_back(found);
   }
   return out;
