@@ -4,6 +4,8 @@
 #include "dexrot/events.hpp"
 #include "dexrot/surd.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -12,21 +14,8 @@
 namespace {
 
 using namespace dexrot;
+using namespace dexrot::test;
 
-template <class FT>
-FT q(long long n, long long d = 1) {
-  return FT(n) / FT(d);
-}
-template <class FT>
-Point2<FT> pt(long long x, long long y) {
-  return {FT(x), FT(y)};
-}
-template <class FT>
-ConvexPolygon<FT> poly(std::initializer_list<std::pair<long long, long long>> vs) {
-  std::vector<Point2<FT>> v;
-  for (auto [x, y] : vs) v.push_back(pt<FT>(x, y));
-  return ConvexPolygon<FT>(v);
-}
 template <class FT>
 FT pow2_inverse(int e) {
   FT x(1);
@@ -38,9 +27,8 @@ template <class T>
 class SurdTest : public ::testing::Test {};
 template <class T>
 class EventsTest : public ::testing::Test {};
-using Fields = ::testing::Types<Rational, CppRational>;
-TYPED_TEST_SUITE(SurdTest, Fields);
-TYPED_TEST_SUITE(EventsTest, Fields);
+TYPED_TEST_SUITE(SurdTest, Fields, FieldNames);
+TYPED_TEST_SUITE(EventsTest, Fields, FieldNames);
 
 // ------------------------------------------------------------------ surds --
 

@@ -2,6 +2,8 @@
 // D1.regions) and candidate blocking distances (Definition 2, D2.distances).
 #include "dexrot/regions.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -9,22 +11,12 @@
 namespace {
 
 using namespace dexrot;
+using namespace dexrot::test;
 
-template <class FT>
-FT q(long long n, long long d = 1) {
-  return FT(n) / FT(d);
-}
-template <class FT>
-ConvexPolygon<FT> poly(std::initializer_list<std::pair<long long, long long>> vs) {
-  std::vector<Point2<FT>> v;
-  for (auto [x, y] : vs) v.push_back(Point2<FT>(FT(x), FT(y)));
-  return ConvexPolygon<FT>(v);
-}
 
 template <class T>
 class RegionsTest : public ::testing::Test {};
-using Fields = ::testing::Types<Rational, CppRational>;
-TYPED_TEST_SUITE(RegionsTest, Fields);
+TYPED_TEST_SUITE(RegionsTest, Fields, FieldNames);
 
 /// The defining condition of r2 at parameter s on e_j, evaluated directly.
 template <class FT>

@@ -6,6 +6,8 @@
 #include "dexrot/events.hpp"
 #include "dexrot/survival.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -14,17 +16,8 @@
 namespace {
 
 using namespace dexrot;
+using namespace dexrot::test;
 
-template <class FT>
-FT q(long long n, long long d = 1) {
-  return FT(n) / FT(d);
-}
-template <class FT>
-ConvexPolygon<FT> poly(std::initializer_list<std::pair<long long, long long>> vs) {
-  std::vector<Point2<FT>> v;
-  for (auto [x, y] : vs) v.push_back(Point2<FT>(FT(x), FT(y)));
-  return ConvexPolygon<FT>(v);
-}
 
 template <class FT>
 using Span = RootSpan<FT>;
@@ -72,11 +65,10 @@ template <class T>
 class SurvivalTest : public ::testing::Test {};
 template <class T>
 class StepMapTest : public ::testing::Test {};
-using Fields = ::testing::Types<Rational, CppRational>;
-TYPED_TEST_SUITE(RootSpanTest, Fields);
-TYPED_TEST_SUITE(IntervalSetTest, Fields);
-TYPED_TEST_SUITE(SurvivalTest, Fields);
-TYPED_TEST_SUITE(StepMapTest, Fields);
+TYPED_TEST_SUITE(RootSpanTest, Fields, FieldNames);
+TYPED_TEST_SUITE(IntervalSetTest, Fields, FieldNames);
+TYPED_TEST_SUITE(SurvivalTest, Fields, FieldNames);
+TYPED_TEST_SUITE(StepMapTest, Fields, FieldNames);
 
 // ------------------------------------------------------------- RootBasis --
 
