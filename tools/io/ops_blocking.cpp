@@ -18,10 +18,6 @@ json surd_json(const ExtendedSurd<FT>& t) {
   return {{"a", to_json(t.value.rational_part())}, {"b", to_json(t.value.coefficient())}, {"r", to_json(t.value.radicand())}};
 }
 
-template <class FT>
-json angle_json(const AngleValue<FT>& a) {
-  return {{"z", to_json(a.z)}, {"turns", a.turns}};
-}
 
 template <class FT>
 json regions_op(const json& query) {
@@ -45,7 +41,7 @@ json candidate_json(const EventCandidate<FT>& c) {
     j["end"] = c.end;
   }
   if (c.rotation) j["rotation"] = to_json(*c.rotation);
-  if (c.angle) j["angle"] = angle_json(*c.angle);
+  if (c.angle) j["angle"] = to_json(*c.angle);
   return j;
 }
 
@@ -67,7 +63,7 @@ json reach_op(const json& query) {
     out["end"] = ev.end;
   }
   if (ev.rotation) out["rotation"] = to_json(*ev.rotation);
-  if (ev.angle) out["angle"] = angle_json(*ev.angle);
+  if (ev.angle) out["angle"] = to_json(*ev.angle);
   for (const auto& c : ev.events) out["events"].push_back(candidate_json(c));
   auto sense_name = [](std::optional<Sense> s) -> json {
     if (!s) return nullptr;
@@ -84,10 +80,7 @@ constexpr std::size_t max_decide_vertices = 24;
 
 template <class FT>
 json decide_op(const json& query) {
-  const json& field = require_field(query, "polygon");
-  if (field.is_array() && field.size() > max_decide_vertices)
-    throw InputError(ErrorCode::too_large, "field \"polygon\": decide takes at most " +
-                                               std::to_string(max_decide_vertices) + " vertices");
+  limit_vertices(query, "decide", max_decide_vertices);
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
   RegionGraph<FT> graph(poly);
   auto cycle = graph.find_cycle();

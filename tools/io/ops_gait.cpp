@@ -15,10 +15,6 @@ constexpr std::size_t max_gait_steps = 1024;
 /// The longest cyclic edge sequence a gait takes (a simple cycle of triples of a 24-gon is far shorter).
 constexpr std::size_t max_gait_edges = 4096;
 
-template <class FT>
-json angle_out(const AngleValue<FT>& a) {
-  return {{"z", to_json(a.z)}, {"turns", a.turns}};
-}
 
 /// {"t": "p/q", "turns": k} (2 atan t + k 2pi) or {"z": [x, y], "turns": k}
 /// (arg z in [0, 2pi) + k 2pi).
@@ -109,15 +105,15 @@ json gait_op(const json& query) {
               {"equilibrium_start", s.equilibrium_start},
               {"equilibrium_end", s.equilibrium_end}};
     if (s.partial || reaches(s.event, EventKind::blocked_j)) {
-      j["rotation"] = angle_out(s.rotation);
-      j["total"] = angle_out(s.total);
+      j["rotation"] = to_json(s.rotation);
+      j["total"] = to_json(s.total);
     }
     if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
     if (!s.partial && s.event.kind == EventKind::tie) j["tied"] = detail::tied_names(s.event);
     if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));
     steps.push_back(j);
   }
-  json out = {{"sense", r.sense == Sense::ccw ? "ccw" : "cw"}, {"reached", r.reached}, {"total", angle_out(r.total)},
+  json out = {{"sense", r.sense == Sense::ccw ? "ccw" : "cw"}, {"reached", r.reached}, {"total", to_json(r.total)},
               {"steps", steps}};
   if (!r.reached) out["reason"] = r.reason;
   return out;

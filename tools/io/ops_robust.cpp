@@ -9,17 +9,10 @@ using nlohmann::json;
 
 namespace {
 
-template <class FT>
-json angle_json(const AngleValue<FT>& a) {
-  return {{"z", to_json(a.z)}, {"turns", a.turns}};
-}
 
 template <class FT>
 json robust_op(const json& query) {
-  const json& field = require_field(query, "polygon");
-  if (field.is_array() && field.size() > max_robust_vertices)
-    throw InputError(ErrorCode::too_large, "field \"polygon\": robust takes at most " +
-                                               std::to_string(max_robust_vertices) + " vertices");
+  limit_vertices(query, "robust", max_robust_vertices);
   SurvivalLimits lim;
   if (query.contains("max_rounds")) {
     const json& m = query["max_rounds"];
@@ -65,7 +58,7 @@ json robust_op(const json& query) {
                           {"domain", interval_text(c.domain, basis)},
                           {"invariant", interval_text(c.invariant, basis)},
                           {"positive_length", c.positive_length},
-                          {"lap_rotation", angle_json(c.lap_rotation)}};
+                          {"lap_rotation", to_json(c.lap_rotation)}};
   } else {
     out["certificate"] = nullptr;
   }
@@ -74,7 +67,7 @@ json robust_op(const json& query) {
     for (std::size_t li : lc->links) triples.push_back(T(g.target(li)));
     for (const auto& x : lc->positions) positions.push_back(x.text(basis));
     out["longest_chain"] = {{"steps", lc->links.size()}, {"triples", triples}, {"positions", positions},
-                            {"rotation", angle_json(lc->rotation)}};
+                            {"rotation", to_json(lc->rotation)}};
   }
   return out;
 }

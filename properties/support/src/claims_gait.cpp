@@ -28,7 +28,6 @@ bool acute_triangle(const ConvexPolygon<Q>& p) {
   return true;
 }
 
-json angle_json(const AngleValue<Q>& a) { return {{"z", to_json(a.z)}, {"turns", a.turns}}; }
 
 /// A Pythagorean triangle (rational rotations, so every blocked configuration
 /// is rational), a start blocked with G at P (Q = foot of P on e_b), and a
@@ -49,7 +48,7 @@ json gait_query(Source& src, GaitReading reading) {
       sense = *s;
   if (sense == Sense::cw) request = -request;
   return {{"op", "gait"},           {"polygon", to_json(tri)},   {"edges", edges},
-          {"P", to_json(P)},        {"Q", to_json(Qp)},          {"angle", angle_json(request)},
+          {"P", to_json(P)},        {"Q", to_json(Qp)},          {"angle", to_json(request)},
           {"mode", reading == GaitReading::exact_acute ? "exact" : "robust"}};
 }
 
@@ -189,7 +188,7 @@ PolygonGait polygon_gait(const std::vector<Pt>& verts, std::size_t which, const 
   request.turns = 1000;
   if (g.links()[c.links.front()].rotation.sense < 0) request = -request;
   json q = {{"op", "gait"}, {"polygon", to_json(verts)}, {"edges", seq}, {"P", to_json(V)}, {"Q", to_json(W)},
-            {"angle", angle_json(request)}, {"mode", "robust"}, {"max_steps", 100},
+            {"angle", to_json(request)}, {"mode", "robust"}, {"max_steps", 100},
             {"triangle", which % tris.size()}, {"lambda", to_json(lambda)}};
   return {q, ""};
 }

@@ -149,6 +149,21 @@ nlohmann::json to_json(const std::vector<T>& values) {
 }
 
 /// A point for messages: "(x, y)".
+/// An exact angle as {"z": [x, y], "turns": k} (k 2pi + arg z, arg in [0, 2pi)).
+template <class FT>
+nlohmann::json to_json(const AngleValue<FT>& a) {
+  return {{"z", to_json(a.z)}, {"turns", a.turns}};
+}
+
+/// too_large when the query's "polygon" has more than `limit` vertices
+/// (checked before the polygon itself: the op's cost grows with n).
+inline void limit_vertices(const nlohmann::json& query, std::string_view op, std::size_t limit) {
+  const nlohmann::json& field = require_field(query, "polygon");
+  if (field.is_array() && field.size() > limit)
+    throw InputError(ErrorCode::too_large, "field \"polygon\": " + std::string(op) + " takes at most " +
+                                               std::to_string(limit) + " vertices");
+}
+
 template <class FT>
 std::string point_text(const Vec2<FT>& p) {
   return "(" + to_text(p.x) + ", " + to_text(p.y) + ")";
