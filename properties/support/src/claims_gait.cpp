@@ -146,6 +146,12 @@ Outcome check_gait(const json& q, GaitReading reading) {
   Outcome o = met(holds, witness);
   o.tags.push_back(steps.size() > 3 ? "more than 3 steps" : "at most 3 steps");
   if (!acute_triangle(poly)) o.tags.push_back("not acute");
+  std::vector<std::string> deg = polygon_degeneracies(poly);
+  for (std::size_t v = 0; v < poly.size(); ++v)
+    if (P == poly.vertex(v) || Qp == poly.vertex(v)) deg.push_back("contact on a vertex");
+  for (const auto& st : steps)
+    if (st.at("event") == "tie") deg.push_back("events tie");
+  mark_degeneracies(o, deg);
   return o;
 }
 
@@ -245,6 +251,7 @@ std::vector<Claim> gait_claims() {
                "acute triangle: with precalculated slip the last step stops part way and the total is exactly the request",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::exact_acute); },
                [](const json& q) { return check_gait(q, GaitReading::exact_acute); }, {"more than 3 steps"}});
+  for (auto& x : c) x.assesses_degeneracy = true;
   c.push_back({"A.four_finger_gait", "failure_explained",
                "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "
                "distance outside Lemma 5's Delta_Omega",

@@ -2,6 +2,8 @@
 // and the force-closure claim (SPEC 2). Each check cites what it verifies.
 #include "dexrot/support/claim_kit.hpp"
 
+#include <optional>
+
 #include "dexrot/dual.hpp"
 #include "dexrot/force_closure.hpp"
 
@@ -180,6 +182,17 @@ Outcome check_lemma2(const json& q) {
   return o;
 }
 
+/// Degeneracies of a grip instance: the polygon's, a fixed finger on a
+/// vertex, the pusher (edge parameter sC, when given) at an end of its edge.
+std::vector<std::string> grip_degeneracies(const Grip<Q>& g, std::optional<Q> sC = std::nullopt) {
+  std::vector<std::string> deg = polygon_degeneracies(g.polygon());
+  for (const Pt& x : {g.P(), g.Q()})
+    for (std::size_t v = 0; v < g.polygon().size(); ++v)
+      if (x == g.polygon().vertex(v)) deg.push_back("contact on a vertex");
+  if (sC && (sign_of(*sC) == 0 || *sC == 1)) deg.push_back("pusher on a vertex");
+  return deg;
+}
+
 // C2.1.direction: the printed rule "clockwise iff the pusher lies left of the
 // perpendicular from G to its edge" under two readings of "left", and the
 // corrected rule; the motion sense is the sign of the pusher's torque about G.
@@ -232,6 +245,7 @@ Outcome check_direction(const json& q, DirectionReading reading) {
                           {"G_inside_edge_halfplane", p.G_inside},
                           {"oracle", {{"G", to_json(p.G)}, {"M", to_json(p.M)}, {"sM", to_json(p.s_M)}}}});
   o.tags.push_back(p.G == p.M ? "G on the edge line" : p.G_inside ? "G inside" : "G outside");
+  mark_degeneracies(o, grip_degeneracies(ga.grip, p.s_C));
   return o;
 }
 
@@ -309,6 +323,7 @@ Outcome check_three_finger_grip_printed(const json& q) {
   auto y = unresisted_direction(w);
   Outcome o = met(!y.has_value(), wrench_witness(w, y));
   o.witness["oracle"] = {{"M", to_json(st.M)}, {"G", to_json(st.G)}};
+  mark_degeneracies(o, grip_degeneracies(g, st.s_M));
   return o;
 }
 
@@ -333,6 +348,7 @@ Outcome check_three_finger_grip_forces(const json& q, bool triangles_only) {
                           {"cross_signs", {s1, s2, s3}},
                           {"oracle", {{"M", to_json(st.M)}, {"G", to_json(st.G)}}}});
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  mark_degeneracies(o, grip_degeneracies(g, st.s_M));
   return o;
 }
 
@@ -399,6 +415,8 @@ std::vector<Claim> lemma_claims() {
                "4 frictionless contacts are sometimes force closure (two exact tests agree)", "force_closure", E::holds,
                [](Source& s) { return contacts_query(s, 4); }, check_four_sometimes,
                {"force closure", "not force closure"}});
+  for (auto& x : c)
+    if (x.id == "C2.1.direction" || x.id == "grip.force_closure") x.assesses_degeneracy = x.op == "track";
   return c;
 }
 
