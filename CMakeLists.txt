@@ -40,6 +40,9 @@ if(DEXROT_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/tests/CMakeLists.txt)
     add_subdirectory(core/tests)
   endif()
+  # No #include runs up the stack core <- io <- support <- CLI, no floating
+  # point in core/ (ARCHITECTURE.md).
+  add_test(NAME layers_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh)
 endif()
 
 add_subdirectory(fuzz)
