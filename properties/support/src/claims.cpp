@@ -51,6 +51,7 @@ const std::vector<std::string>& failing_labels() {
       "D1.acute_exists [unordered_some_k]",
       "D1.acute_exists [corner_some_k]",
       "L3.blocked_mechanics [compressive_reactions]",
+      "L3.blocked_mechanics [iff_containing_triangle]",
       "S2.3.containing_triangle [least_area_more_edges_more]",
       "S2.3.containing_triangle [least_area_not_fewer]",
       "S2.3.polygon_gait [triangle_safe_start]",

@@ -5,6 +5,7 @@
 // back along its own motion, so every start has |PQ| in Delta_{r1,r2}.
 #include "dexrot/support/claim_kit.hpp"
 
+#include "dexrot/containing.hpp"
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
 #include "dexrot/io/ops_blocking.hpp"
@@ -240,7 +241,7 @@ json blocked_query(Source& src) {
 /// two fixed frictionless fingers with compressive forces: alpha (-n_i) +
 /// beta (-n_j) = n_k has alpha, beta >= 0 (torques balance at V by
 /// concurrency). A negative reaction means the body leaves that finger.
-Outcome check_blocked_mechanics(const json& q) {
+Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
   long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
   auto r = blocking_regions(poly, i, j, k);
@@ -254,9 +255,18 @@ Outcome check_blocked_mechanics(const json& q) {
   bool concurrent = sign_of(cross(a, V - P)) == 0 && sign_of(cross(c, V - W)) == 0;
   Q D = cross(a, b);
   Q alpha = cross(Vec2<Q>(-c), b) / D, beta = cross(a, Vec2<Q>(-c)) / D;
-  Outcome o = met(concurrent && sign_of(alpha) >= 0 && sign_of(beta) >= 0,
+  const bool compressive = concurrent && sign_of(alpha) >= 0 && sign_of(beta) >= 0;
+  // The corrected statement: compressive iff e_i, e_j, e_k bound a triangle
+  // containing the polygon (their normals positively span), decided by the
+  // independent code of containing.hpp.
+  std::array<std::size_t, 3> sorted = {std::size_t(i), std::size_t(j), std::size_t(k)};
+  std::sort(sorted.begin(), sorted.end());
+  const bool containing = normals_positively_span(poly, sorted[0], sorted[1], sorted[2]);
+  Outcome o = met(iff_containing ? compressive == containing : compressive,
                   {{"V", to_json(V)}, {"alpha", to_json(alpha)}, {"beta", to_json(beta)},
+                   {"containing_triangle", containing},
                    {"oracle", {{"exists", true}, {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}}}}});
+  o.tags.push_back(containing ? "containing triple" : "not a containing triple");
   o.tags.push_back(sign_of(alpha) < 0 ? "P would pull" : sign_of(beta) < 0 ? "V would pull" : "compressive");
   std::vector<std::string> deg = polygon_degeneracies(poly);
   if (P == V || V == W) deg.push_back("two fingers coincide");
@@ -641,7 +651,14 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"L3.blocked_mechanics", "compressive_reactions",
                "'blocked, i.e. f_3 can no longer cause motion by pushing': at every blocked configuration the push is "
                "resisted by the two fixed frictionless fingers with compressive forces",
-               "regions", E::to_find_out, blocked_query, check_blocked_mechanics, {"compressive"}});
+               "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q); },
+               {"compressive"}});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"L3.blocked_mechanics", "iff_containing_triangle",
+               "corrected: a blocked configuration of (i, j, k) resists the push with compressive forces iff the lines "
+               "e_i, e_j, e_k bound a triangle containing the polygon",
+               "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q, true); },
+               {"containing triple", "not a containing triple"}});
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocking", "printed_literal",
                "A acute, P, Q, tracking strictly inside: clockwise with |PQ| < h_B, or counterclockwise with |PQ| < h_C, "
