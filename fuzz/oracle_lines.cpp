@@ -61,7 +61,19 @@ void check_answer(std::string_view line, std::string_view answer_text) {
     fail(kHarness, std::string("the answer line is not JSON: ") + e.what() + "\nanswer: " + std::string(answer_text) +
                        "\ninput line: " + q);
   }
-  if (answer.dump(-1, ' ', false, json::error_handler_t::replace) != answer_text)
+  // The answer is nlohmann's compact dump with sorted keys, except the "id"
+  // member, which is the query's own text for it (ORACLE.md "Lines").
+  std::string expected = answer.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (answer.is_object() && answer.contains("id")) {
+    json without = answer;
+    without["id"] = nullptr;
+    expected = without.dump(-1, ' ', false, json::error_handler_t::replace);
+    const std::string slot = "\"id\":null";
+    auto raw = dexrot::io::raw_member_text(answer_text, "id");
+    std::size_t at = expected.find(slot);
+    if (raw && at != std::string::npos) expected.replace(at, slot.size(), "\"id\":" + *raw);
+  }
+  if (expected != answer_text)
     fail(kHarness, "the answer line is not compact JSON with sorted keys\nanswer: " + std::string(answer_text) +
                        "\ninput line: " + q);
   std::string problem = dexrot::fuzz::answer_problem(answer);
@@ -71,8 +83,9 @@ void check_answer(std::string_view line, std::string_view answer_text) {
   if (line.size() > dexrot::io::max_line_bytes) return;
   json query = json::parse(line.begin(), line.end(), nullptr, false);
   if (query.is_discarded() || !query.is_object() || depth_of(query) > dexrot::io::max_json_depth) return;
-  if (query.contains("id") && (!answer.contains("id") || answer["id"] != query["id"]))
-    fail(kHarness, "the query's id is not echoed\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
+  if (query.contains("id") && (!answer.contains("id") || dexrot::io::raw_member_text(answer_text, "id") !=
+                                                           dexrot::io::raw_member_text(line, "id")))
+    fail(kHarness, "the query's id is not echoed as written\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
   if (query.contains("op") && query["op"].is_string() && answer.value("op", json()) != query["op"])
     fail(kHarness, "the query's op is not echoed\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
 }

@@ -31,4 +31,82 @@ if(DEXROT_BUILD_TESTS)
   add_test(NAME verify_smoke
            COMMAND bash -c "set -eo pipefail; \"$0\" verify -n 200 -q --report \"$1\" | tee \"$1.table\"; grep -q 'printed_R | fails .*\\*\\*fails' \"$1.table\"; test -s \"$1/report.json\""
                    $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_smoke)
+  # Issue 11: the oracle's stream contract (tools/io/ORACLE.md, "Lines") and
+  # the CLI's input checks, process by process. $0: dexrot, $1: a scratch path.
+  add_test(NAME oracle_read_errors
+           COMMAND bash -c [=[
+             expect() {  # exit code, stderr text, command (stdin as redirected on the call)
+               local want=$1 text=$2; shift 2
+               timeout 20 "$@" >/dev/null 2>"$w.err"; local rc=$?
+               if [ $rc -ne "$want" ] || ! grep -qF -- "$text" "$w.err"; then
+                 echo "FAIL: $* (exit $rc, want $want; stderr wants: $text)"; cat "$w.err"; bad=1
+               fi
+             }
+             d=$0 w=$1 bad=0
+             expect 1 'dexrot oracle: cannot read line 1 of the input: Bad file descriptor' "$d" oracle <&-
+             expect 1 'dexrot oracle: cannot read line 1 of the input: Is a directory' "$d" oracle </
+             expect 2 'dexrot draw: cannot read /: Is a directory' "$d" draw /
+             expect 2 'dexrot draw: cannot read stdin: Bad file descriptor' "$d" draw <&-
+             exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/oracle_read_errors)
+  add_test(NAME oracle_write_errors
+           COMMAND bash -c [=[
+             d=$0 w=$1 bad=0
+             fail() { echo "FAIL: $*"; cat "$w.err"; bad=1; }
+             # A full disk: a message and exit code 1, not exit code 0 with every answer lost.
+             printf '{"op":"ops"}\n{"op":"ops"}\n' | timeout 20 "$d" oracle >/dev/full 2>"$w.err"; rc=$?
+             [ $rc -eq 1 ] && grep -qF 'cannot write the answer to line 1: No space left on device' "$w.err" ||
+               fail "/dev/full: exit $rc"
+             # A reader that goes, SIGPIPE ignored: the oracle stops at once (not when the endless input ends).
+             (trap '' PIPE; yes '{"op":"ops"}' | timeout 60 "$d" oracle 2>"$w.err" | head -n 1 >"$w.out"
+              exit "${PIPESTATUS[1]}"); rc=$?
+             [ $rc -eq 1 ] && grep -qF 'Broken pipe (the reader closed the pipe)' "$w.err" && [ "$(wc -l <"$w.out")" -eq 1 ] ||
+               fail "reader gone, SIGPIPE ignored: exit $rc"
+             # SIGPIPE at its default: killed by it, quietly.
+             if env --default-signal=PIPE true 2>/dev/null; then
+               yes '{"op":"ops"}' | timeout -s KILL 60 env --default-signal=PIPE "$d" oracle 2>"$w.err" | head -n 1 >/dev/null
+               rc=${PIPESTATUS[1]}
+               [ $rc -eq 141 ] && [ ! -s "$w.err" ] || fail "reader gone, SIGPIPE default: exit $rc"
+             fi
+             # A non-blocking stdout and a slow reader: every answer arrives.
+             for n in $(seq 1 20000); do echo "{\"op\":\"ops\",\"id\":$n}"; done >"$w.in"
+             lines=$(perl -MFcntl -e 'fcntl(STDOUT, F_SETFL, fcntl(STDOUT, F_GETFL, 0) | O_NONBLOCK) or die; exec @ARGV or die' \
+                       timeout 60 "$d" oracle <"$w.in" 2>"$w.err" | { sleep 1; wc -l; })
+             [ "$lines" -eq 20000 ] && [ ! -s "$w.err" ] || fail "non-blocking stdout: $lines of 20000 answers"
+             exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/oracle_write_errors)
+  add_test(NAME verify_rejects_bad_numbers
+           COMMAND bash -c [=[
+             d=$0 w=$1 bad=0
+             for args in "-n -1" "--cases=-1" "-n 0x10" "-n 0" "-n 1e3" "-n 1.5" "-n +3" "-n 10000001" \
+                         "-n 18446744073709551617" "-s -1" "--seed 0x10" "--seed 18446744073709551616"; do
+               timeout 20 "$d" verify $args -q --only L1.printed_u --report "" >/dev/null 2>"$w.err"; rc=$?
+               if [ $rc -eq 0 ] || [ $rc -eq 124 ] || ! grep -qF 'expected a plain decimal integer from' "$w.err"; then
+                 echo "FAIL: verify $args: exit $rc"; cat "$w.err"; bad=1
+               fi
+             done
+             DEXROT_CASES=-1 timeout 20 "$d" verify -q --only L1.printed_u --report "" >/dev/null 2>"$w.err"; rc=$?
+             [ $rc -eq 2 ] && grep -qF 'DEXROT_CASES: expected a plain decimal integer' "$w.err" ||
+               { echo "FAIL: DEXROT_CASES=-1: exit $rc"; bad=1; }
+             # Leading zeros are decimal (CLI11 alone would read 010 as octal 8).
+             rm -rf "$w"
+             timeout 60 "$d" verify -n 010 -s 007 -q --only L1.printed_u --report "$w" >/dev/null &&
+               grep -q '"cases": 10,' "$w/report.json" && grep -q '"seed": 7' "$w/report.json" ||
+               { echo "FAIL: -n 010 -s 007 is not 10 cases, seed 7"; bad=1; }
+             exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_rejects_bad_numbers)
+  add_test(NAME verify_unusable_dirs
+           COMMAND bash -c [=[
+             d=$0 w=$1 bad=0
+             rm -rf "$w" "$w.file"; touch "$w.file"
+             check() {  # fails at once (not after the work) with exit code 2 and a message
+               timeout 30 "$d" verify -q "$@" >/dev/null 2>"$w.err"; local rc=$?
+               [ $rc -eq 2 ] && grep -qF "dexrot verify: cannot use $1 " "$w.err" ||
+                 { echo "FAIL: verify $*: exit $rc"; cat "$w.err"; bad=1; }
+             }
+             check --report "$w.file/sub"
+             check --report "$w.file"
+             check --write-corpus "$w.file/sub" --report "$w"
+             if [ -d /proc/self ]; then
+               check --report /proc/dexrot_no_such_dir
+               check --write-corpus /proc/dexrot_no_such_dir --report ""
+             fi
+             exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_unusable_dirs)
 endif()

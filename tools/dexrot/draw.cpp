@@ -1595,6 +1595,7 @@ std::string draw_svg(const json& input) {
 std::string draw_svg_text(std::string_view text) {
   if (text.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos)
     throw InputError(ErrorCode::parse, "empty input: expected one JSON object, such as {\"op\": \"track\", ...}");
+  io::check_json_depth(text);  // the oracle's guard: copying and printing deeper JSON could overflow the stack
   json input;
   try {
     input = json::parse(text.begin(), text.end());

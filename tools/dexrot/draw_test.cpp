@@ -362,6 +362,28 @@ TEST(Draw, MalformedJsonAndPictureLessOps) {
   }
 }
 
+// A file nested 70,000 levels deep (in the id, or in a corpus entry's witness)
+// overflowed the stack while the picture printed it: draw applies the
+// oracle's nesting guard (issue 11.4).
+TEST(Draw, DeepNestingIsTooLarge) {
+  const std::string deep = std::string(70000, '[') + std::string(70000, ']');
+  const std::string query = R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"1/5")";
+  for (const std::string& text : {query + ",\"id\":" + deep + "}",
+                                  R"({"claim":"L1","reading":"r","input":)" + query + R"(},"witness":{"x":)" + deep + "}}"}) {
+    try {
+      draw_svg_text(text);
+      ADD_FAILURE() << "no error";
+    } catch (const dexrot::InputError& e) {
+      EXPECT_EQ(e.code(), dexrot::ErrorCode::too_large);
+      EXPECT_NE(std::string(e.what()).find("nested deeper than 64"), std::string::npos) << e.what();
+    }
+  }
+  // At the limit it draws (64 levels in all, the query object included).
+  const std::string ok = std::string(62, '[') + std::string(62, ']');
+  EXPECT_TRUE(well_formed(draw_svg_text(query + ",\"id\":[" + ok + "]}")));
+  EXPECT_THROW(draw_svg_text(query + ",\"id\":[[" + ok + "]]}"), dexrot::InputError);
+}
+
 TEST(Draw, StatementIsEscaped) {
   json entry = {{"claim", "L3.blocking"}, {"reading", "r"}, {"statement", "|PQ| < h_B & more"},
                 {"input", {{"op", "decide"}, {"polygon", triangle}}}};

@@ -8,20 +8,77 @@
 
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <iterator>
+#include <limits>
+#include <optional>
 #include <string>
+#include <system_error>
 
 namespace {
 
-std::size_t env_size(const char* name, std::size_t fallback) {
-  const char* v = std::getenv(name);
-  if (!v || !*v) return fallback;
-  char* end = nullptr;
-  unsigned long long n = std::strtoull(v, &end, 10);
-  return (end && *end == '\0' && n > 0) ? static_cast<std::size_t>(n) : fallback;
+/// The most cases per claim `verify -n` takes.
+constexpr std::uint64_t max_cases = 10'000'000;
+
+/// `text` as a plain decimal integer in [min, max]: digits only (no sign, no
+/// 0x, no exponent, no spaces; leading zeros are decimal); nullopt otherwise.
+std::optional<std::uint64_t> plain_decimal(const std::string& text, std::uint64_t min, std::uint64_t max) {
+  if (text.empty() || text.size() > 1000) return std::nullopt;
+  std::uint64_t n = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
+    if (n > (max - d) / 10) return std::nullopt;  // n * 10 + d > max
+    n = n * 10 + d;
+  }
+  if (n < min) return std::nullopt;
+  return n;
+}
+
+std::string decimal_rule(std::uint64_t min, std::uint64_t max) {
+  return "expected a plain decimal integer from " + std::to_string(min) + " to " + std::to_string(max);
+}
+
+/// A CLI11 transform admitting plain_decimal(text, min, max) only. It rewrites
+/// the value in canonical decimal, as CLI11's own conversion reads "010" as
+/// octal and accepts "0x10" and "-1".
+CLI::Validator plain_decimal_validator(std::uint64_t min, std::uint64_t max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        std::optional<std::uint64_t> n = plain_decimal(text, min, max);
+        if (!n) return decimal_rule(min, max) + ", got '" + text + "'";
+        text = std::to_string(*n);
+        return std::string();
+      },
+      std::to_string(min) + ".." + std::to_string(max), "plain decimal");
+}
+
+/// The whole of `path` ("" or "-": stdin); nullopt after a message on stderr.
+std::optional<std::string> read_input(const std::string& path, const char* who) {
+  const bool from_stdin = path.empty() || path == "-";
+  const std::string name = from_stdin ? "stdin" : path;
+  int fd = 0;
+  if (!from_stdin) {
+    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      std::cerr << who << ": cannot read " << name << ": " << std::generic_category().message(errno) << "\n";
+      return std::nullopt;
+    }
+  }
+  std::optional<std::string> text;
+  try {
+    text = dexrot::io::read_all_fd(fd);
+  } catch (const std::system_error& e) {
+    std::cerr << who << ": cannot read " << name << ": " << e.code().message() << "\n";
+  }
+  if (!from_stdin) ::close(fd);
+  return text;
 }
 
 }  // namespace
@@ -39,14 +96,17 @@ int main(int argc, char** argv) {
       "\"Q\":[1,0],\"t\":\"1/5\"}' | dexrot oracle");
 
   dexrot::tool::VerifyOptions vo;
-  vo.cases = env_size("DEXROT_CASES", vo.cases);
   auto* verify = app.add_subcommand(
       "verify",
       "Check every claim of SPEC 2 on generated cases; print the table (claim, cases, hypothesis met, result,\n"
       "counterexample) and write report.md / report.json. Failing claims are results, not errors: the exit code\n"
       "is nonzero only when a claim could not be decided (no case met its hypothesis) or a case errored.");
-  verify->add_option("-n,--cases", vo.cases, "cases per claim (default: $DEXROT_CASES or 2000)");
-  verify->add_option("-s,--seed", vo.seed, "base seed; the same seed gives the same cases and counterexamples");
+  auto* cases_option = verify->add_option("-n,--cases", vo.cases,
+                                          "cases per claim, 1 to " + std::to_string(max_cases) +
+                                              " (default: $DEXROT_CASES or 2000)")
+                           ->transform(plain_decimal_validator(1, max_cases));
+  verify->add_option("-s,--seed", vo.seed, "base seed; the same seed gives the same cases and counterexamples")
+      ->transform(plain_decimal_validator(0, std::numeric_limits<std::uint64_t>::max()));
   verify->add_option("--report", vo.report_dir, "directory for report.md and report.json ('' to skip)");
   verify->add_option("--write-corpus", vo.corpus_dir,
                      "shrink the first counterexample of each failing claim and write it to DIR/<claim>/<reading>.json "
@@ -72,29 +132,37 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*oracle) {
-    std::ios::sync_with_stdio(false);
-    dexrot::io::run_oracle(std::cin, std::cout);
+    // Stream contract (tools/io/ORACLE.md, "Lines"): a read or write error ends
+    // the run with a message and exit code 1; SIGPIPE, when not ignored, ends
+    // it quietly; a non-blocking stdout is waited on.
+    dexrot::io::StreamEnd end = dexrot::io::run_oracle_fd(0, 1);
+    if (!end.ok()) {
+      std::cerr << "dexrot oracle: " << end.message << "\n";
+      return 1;
+    }
     return 0;
   }
   if (*verify) {
+    if (cases_option->count() == 0) {
+      const char* env = std::getenv("DEXROT_CASES");
+      if (env != nullptr && *env != '\0') {
+        std::optional<std::uint64_t> n = plain_decimal(env, 1, max_cases);
+        if (!n) {
+          std::cerr << "dexrot verify: DEXROT_CASES: " << decimal_rule(1, max_cases) << ", got '" << env << "'\n";
+          return 2;
+        }
+        vo.cases = static_cast<std::size_t>(*n);
+      }
+    }
     vo.progress = !quiet;
     return dexrot::tool::run_verify(vo);
   }
   if (*draw) {
-    std::string text;
-    if (draw_in.empty() || draw_in == "-") {
-      text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    } else {
-      std::ifstream in(draw_in, std::ios::binary);
-      if (!in) {
-        std::cerr << "dexrot draw: cannot read " << draw_in << "\n";
-        return 2;
-      }
-      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+    std::optional<std::string> text = read_input(draw_in, "dexrot draw");
+    if (!text) return 2;
     std::string svg;
     try {
-      svg = dexrot::tool::draw_svg_text(text);
+      svg = dexrot::tool::draw_svg_text(*text);
     } catch (const dexrot::InputError& e) {
       std::cerr << "dexrot draw: " << dexrot::code_name(e.code()) << ": " << e.what() << "\n";
       return 2;
@@ -103,11 +171,16 @@ int main(int argc, char** argv) {
       return 1;
     }
     if (draw_out.empty()) {
-      std::cout << svg;
-      return std::cout ? 0 : 1;
+      std::cout << svg << std::flush;
+      if (!std::cout) {
+        std::cerr << "dexrot draw: cannot write the SVG to stdout\n";
+        return 1;
+      }
+      return 0;
     }
     std::ofstream out(draw_out, std::ios::binary);
     out << svg;
+    out.close();
     if (!out) {
       std::cerr << "dexrot draw: cannot write " << draw_out << "\n";
       return 1;

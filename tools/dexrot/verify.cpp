@@ -15,6 +15,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace dexrot::tool {
@@ -96,10 +98,35 @@ json corpus_entry(const Claim& claim, const support::Choices& choices, std::uint
   return entry;
 }
 
-void write_json(const std::filesystem::path& path, const json& j) {
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path);
-  out << j.dump(2) << '\n';
+/// Writes `text` to `path`, creating its directory; false after a message on stderr.
+bool write_file(const std::filesystem::path& path, const std::string& text) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  if (!ec) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (out) return true;
+  }
+  std::cerr << "dexrot verify: cannot write " << path.string() << (ec ? ": " + ec.message() : std::string()) << "\n";
+  return false;
+}
+
+bool write_json(const std::filesystem::path& path, const json& j) { return write_file(path, j.dump(2) + '\n'); }
+
+/// "" when `dir` is (now) a directory dexrot can create files in; else why not.
+std::string unusable_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create the directory: " + ec.message();
+  if (!std::filesystem::is_directory(dir, ec)) return ec ? ec.message() : "it is not a directory";
+  // Create (and remove) a file: the only sure test (permissions, read-only or special file systems).
+  const std::filesystem::path probe = std::filesystem::path(dir) / (".dexrot-verify-probe-" + std::to_string(::getpid()));
+  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return "cannot create files in it: " + std::generic_category().message(errno);
+  ::close(fd);
+  std::filesystem::remove(probe, ec);
+  return "";
 }
 
 std::string fixed(double v, int digits) {
@@ -128,10 +155,25 @@ int run_verify(const VerifyOptions& opts) {
     std::cerr << "dexrot verify: no claim matches --only '" << opts.only << "'\n";
     return 2;
   }
+  // The output directories are checked before the work: the work can take hours.
+  auto usable = [](const char* option, const std::string& dir) {
+    std::string why = dir.empty() ? std::string() : unusable_directory(dir);
+    if (!why.empty()) std::cerr << "dexrot verify: cannot use " << option << " '" << dir << "': " << why << "\n";
+    return why.empty();
+  };
+  if (!usable("--report", opts.report_dir) || !usable("--write-corpus", opts.corpus_dir)) return 2;
+  bool write_failed = false;
   if (!opts.corpus_dir.empty()) {  // regeneration rewrites the claim folders from scratch
     for (const Claim* c : selected)
-      for (const char* suffix : {".json", ".nondegenerate.json"})
-        std::filesystem::remove(std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + suffix));
+      for (const char* suffix : {".json", ".nondegenerate.json"}) {
+        auto path = std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + suffix);
+        std::error_code ec;
+        std::filesystem::remove(path, ec);
+        if (ec) {
+          std::cerr << "dexrot verify: cannot remove " << path.string() << ": " << ec.message() << "\n";
+          return 2;
+        }
+      }
   }
   const bool tty = isatty(fileno(stderr));
   for (std::size_t n = 0; n < selected.size(); ++n) {
@@ -163,14 +205,18 @@ int run_verify(const VerifyOptions& opts) {
       auto [minimal, index] = smallest_counterexample(claim, failures, false);
       auto path = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".json");
       Outcome written;
-      write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index, &written));
-      row.counterexample = path.string();
+      if (write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index, &written)))
+        row.counterexample = path.string();
+      else
+        write_failed = true;
       // The minimal witness is degenerate: keep the minimal non-degenerate one beside it.
       if (claim.assesses_degeneracy && !written.degeneracies.empty() && !clean_failures.empty()) {
         auto [clean, clean_index] = smallest_counterexample(claim, clean_failures, true);
         auto cpath = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".nondegenerate.json");
-        write_json(cpath, corpus_entry(claim, clean, opts.seed, opts.cases, clean_index));
-        row.nondegenerate = cpath.string();
+        if (write_json(cpath, corpus_entry(claim, clean, opts.seed, opts.cases, clean_index)))
+          row.nondegenerate = cpath.string();
+        else
+          write_failed = true;
       }
     }
     row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -243,7 +289,6 @@ int run_verify(const VerifyOptions& opts) {
   std::cout << md.str();
   report["headline"] = headline_json;
   if (!opts.report_dir.empty()) {
-    std::filesystem::create_directories(opts.report_dir);
     // A picture of every counterexample written (dexrot draw).
     std::ostringstream figures;
     for (auto& r : rows) {
@@ -252,20 +297,27 @@ int run_verify(const VerifyOptions& opts) {
       auto rel = std::filesystem::path("figures") / r.claim->id / (slug(r.claim->reading) + ".svg");
       try {
         std::string svg = draw_svg(json::parse(in));
-        std::filesystem::create_directories((std::filesystem::path(opts.report_dir) / rel).parent_path());
-        std::ofstream(std::filesystem::path(opts.report_dir) / rel) << svg;
-        figures << "- " << r.claim->label() << ": [" << rel.string() << "](" << rel.string() << ")\n";
+        if (write_file(std::filesystem::path(opts.report_dir) / rel, svg))
+          figures << "- " << r.claim->label() << ": [" << rel.string() << "](" << rel.string() << ")\n";
+        else
+          write_failed = true;
       } catch (const std::exception& e) {
         figures << "- " << r.claim->label() << ": no figure (" << e.what() << ")\n";
       }
     }
     if (!figures.str().empty()) md << "\n## Counterexamples, drawn\n\n" << figures.str();
-    std::ofstream(std::filesystem::path(opts.report_dir) / "report.md")
-        << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n"
-        << "## Headline verdicts (the fairest reading of each claim)\n\n" << head.str() << "\n## Every reading\n\n"
-        << md.str();
-    std::ofstream(std::filesystem::path(opts.report_dir) / "report.json") << report.dump(2) << '\n';
-    std::cerr << "report written to " << opts.report_dir << "/report.md and report.json\n";
+    std::ostringstream report_md;
+    report_md << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n"
+              << "## Headline verdicts (the fairest reading of each claim)\n\n" << head.str() << "\n## Every reading\n\n"
+              << md.str();
+    const bool md_ok = write_file(std::filesystem::path(opts.report_dir) / "report.md", report_md.str());
+    const bool json_ok = write_file(std::filesystem::path(opts.report_dir) / "report.json", report.dump(2) + '\n');
+    if (md_ok && json_ok) std::cerr << "report written to " << opts.report_dir << "/report.md and report.json\n";
+    else write_failed = true;
+  }
+  if (write_failed) {
+    std::cerr << "dexrot verify: some files could not be written (see above)\n";
+    return 2;
   }
   return exit_code;
 }

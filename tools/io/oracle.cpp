@@ -10,13 +10,20 @@
 #include "dexrot/io/ops_robust.hpp"
 #include "dexrot/tracking.hpp"
 
+#include <poll.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <functional>
 #include <istream>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
+#include <streambuf>
+#include <system_error>
 
 namespace dexrot::io {
 
@@ -158,27 +165,6 @@ bool is_blank(std::string_view line) {
   return line.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos;
 }
 
-/// Deepest nesting of [ and { outside JSON strings (a cheap pre-parse guard:
-/// copying and printing JSON values recurse).
-std::size_t nesting_depth(std::string_view line) {
-  std::size_t depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (char c : line) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return deepest;
-}
-
 /// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
 std::string parse_error_message(const json::exception& e) {
   std::string_view what = e.what();
@@ -186,45 +172,310 @@ std::string parse_error_message(const json::exception& e) {
   return std::string(close == std::string_view::npos ? what : what.substr(close + 2));
 }
 
-json answer_for_text(std::string_view line) {
+// ---- the query's id, as written ----
+
+bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+std::size_t skip_space(std::string_view s, std::size_t i) {
+  while (i < s.size() && is_json_space(s[i])) ++i;
+  return i;
+}
+
+/// The end of the JSON value that starts at s[i], in text known to be valid
+/// JSON: past the closing quote or bracket, or at the byte ending a number or
+/// literal. Iterative (the depth was checked, but nothing here recurses).
+std::size_t skip_value(std::string_view s, std::size_t i) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (; i < s.size(); ++i) {
+    char c = s[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') {
+        in_string = false;
+        if (depth == 0) return i + 1;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      if (depth == 0) return i;  // the end of the enclosing object: a number or literal ended here
+      if (--depth == 0) return i + 1;
+    } else if (depth == 0 && (c == ',' || is_json_space(c))) {
+      return i;
+    }
+  }
+  return s.size();
+}
+
+/// `text` without the whitespace between its tokens (strings are kept as written).
+std::string without_space(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (is_json_space(c)) {
+      continue;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+/// True iff the JSON string literal `literal` (quotes included) spells `key`.
+bool spells(std::string_view literal, std::string_view key) {
+  if (literal.size() == key.size() + 2 && literal.substr(1, key.size()) == key) return true;
+  if (literal.find('\\') == std::string_view::npos) return false;  // only an escape can spell it otherwise
+  json decoded = json::parse(literal.begin(), literal.end(), nullptr, false);
+  return decoded.is_string() && decoded.get_ref<const std::string&>() == key;
+}
+
+/// The text of the value of the top-level member `key` of the object in
+/// `line` (valid JSON), the last one when the key repeats (as nlohmann keeps
+/// the last); nullopt when there is none.
+std::optional<std::string_view> member_text(std::string_view line, std::string_view key) {
+  std::size_t i = 0;
+  if (line.substr(0, 3) == "\xEF\xBB\xBF") i = 3;  // a UTF-8 byte order mark, which nlohmann skips
+  i = skip_space(line, i);
+  if (i >= line.size() || line[i] != '{') return std::nullopt;
+  std::optional<std::string_view> found;
+  i = skip_space(line, i + 1);
+  while (i < line.size() && line[i] == '"') {
+    std::size_t key_end = skip_value(line, i);
+    std::string_view name = line.substr(i, key_end - i);
+    i = skip_space(line, key_end);
+    if (i >= line.size() || line[i] != ':') return std::nullopt;
+    i = skip_space(line, i + 1);
+    std::size_t value_end = skip_value(line, i);
+    if (value_end == i) return std::nullopt;
+    if (spells(name, key)) found = line.substr(i, value_end - i);
+    i = skip_space(line, value_end);
+    if (i >= line.size() || line[i] != ',') break;
+    i = skip_space(line, i + 1);
+  }
+  return found;
+}
+
+/// An answer, and the text of the query's id to put in it verbatim.
+struct TextAnswer {
+  json answer;
+  std::optional<std::string> id_text;
+};
+
+TextAnswer answer_for_text(std::string_view line) {
   const std::string too_large(code_name(ErrorCode::too_large)), parse(code_name(ErrorCode::parse));
   if (line.size() > max_line_bytes)
-    return error_answer(too_large, "the line has more than " + std::to_string(max_line_bytes) + " bytes");
+    return {error_answer(too_large, "the line has more than " + std::to_string(max_line_bytes) + " bytes"), {}};
   if (is_blank(line))
-    return error_answer(parse, "empty line: expected one JSON object per line, such as {\"op\": \"ops\"}");
-  if (nesting_depth(line) > max_json_depth)
-    return error_answer(too_large, "JSON nested deeper than " + std::to_string(max_json_depth) + " levels");
+    return {error_answer(parse, "empty line: expected one JSON object per line, such as {\"op\": \"ops\"}"), {}};
+  try {
+    check_json_depth(line);
+  } catch (const InputError& e) {
+    return {error_answer(code_name(e.code()), e.what()), {}};
+  }
   json query;
   try {
     query = json::parse(line.data(), line.data() + line.size());
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e999
-    return error_answer(parse, "malformed JSON: " + parse_error_message(e));
+    return {error_answer(parse, "malformed JSON: " + parse_error_message(e)), {}};
   }
-  return answer(query);
+  TextAnswer out{answer(query), {}};
+  if (query.is_object() && query.contains("id"))
+    if (std::optional<std::string_view> id = member_text(line, "id")) out.id_text = without_space(*id);
+  return out;
 }
 
 /// Compact, one line; invalid UTF-8 (e.g. from a cut excerpt) becomes U+FFFD.
 std::string dump_line(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-/// Reads one line of at most max_line_bytes + 1 stored bytes (the rest of a
-/// longer line is skipped); false at EOF with nothing read.
-bool read_bounded_line(std::istream& in, std::string& line) {
-  using traits = std::istream::traits_type;
-  line.clear();
-  std::streambuf* buf = in.rdbuf();
-  if (buf == nullptr) return false;
-  bool any = false;
-  for (traits::int_type c = buf->sbumpc(); !traits::eq_int_type(c, traits::eof()); c = buf->sbumpc()) {
-    any = true;
-    if (traits::to_char_type(c) == '\n') break;
-    if (line.size() <= max_line_bytes) line.push_back(traits::to_char_type(c));
+/// dump_line(answer), but with `id_text` as the text of its "id" member: the
+/// same bytes nlohmann writes for a compact object, member by member.
+std::string dump_answer(const TextAnswer& a) {
+  if (!a.id_text || !a.answer.is_object() || !a.answer.contains("id")) return dump_line(a.answer);
+  std::string out = "{";
+  for (auto it = a.answer.begin(); it != a.answer.end(); ++it) {
+    if (it != a.answer.begin()) out += ',';
+    out += dump_line(json(it.key()));
+    out += ':';
+    out += it.key() == "id" ? *a.id_text : dump_line(it.value());
   }
-  if (!any) in.setstate(std::ios::eofbit);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return out + "}";
+}
+
+// ---- the stream ----
+
+/// Reads one line into `line`: its content, or, when the content is longer
+/// than max_line_bytes, its first max_line_bytes + 1 bytes (the rest is read
+/// and dropped, so answer_line says too_large). The content is the bytes
+/// before the '\n' (or EOF), without one '\r' right before it: a '\r' is
+/// dropped only there, and only after the whole line has been counted.
+/// False at EOF with nothing read. Throws what `buf` throws.
+bool read_bounded_line(std::streambuf& buf, std::string& line) {
+  using traits = std::streambuf::traits_type;
+  line.clear();
+  bool any = false, last_cr = false;
+  std::size_t length = 0;  // bytes before the '\n'
+  for (traits::int_type c = buf.sbumpc(); !traits::eq_int_type(c, traits::eof()); c = buf.sbumpc()) {
+    any = true;
+    const char ch = traits::to_char_type(c);
+    if (ch == '\n') break;
+    ++length;
+    last_cr = ch == '\r';
+    if (line.size() < max_line_bytes + 2) line.push_back(ch);
+  }
+  const std::size_t content = length - (last_cr ? 1 : 0);
+  if (content > max_line_bytes) line.resize(max_line_bytes + 1);
+  else if (last_cr) line.pop_back();
   return any;
 }
 
+std::string what_of(std::exception_ptr e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const std::exception& x) {
+    return x.what();
+  } catch (...) {
+    return "an exception that is not a std::exception";
+  }
+}
+
+/// run_oracle, with `write_detail` saying why a write failed.
+StreamEnd run_stream(std::istream& in, std::ostream& out, const std::function<std::string()>& write_detail) {
+  StreamEnd end;
+  std::streambuf* buf = in.rdbuf();
+  std::string line;
+  while (buf != nullptr) {
+    bool got = false;
+    try {
+      got = read_bounded_line(*buf, line);
+    } catch (...) {
+      end.kind = StreamEnd::Kind::read_error;
+      end.message = "cannot read line " + std::to_string(end.answers + 1) + " of the input: " +
+                    what_of(std::current_exception());
+      return end;
+    }
+    if (!got) break;
+    const std::string answer = answer_line(line);
+    bool written = false;
+    try {
+      out << answer << '\n' << std::flush;
+      written = !out.fail();
+    } catch (...) {  // `out` has exceptions enabled
+    }
+    if (!written) {
+      end.kind = StreamEnd::Kind::write_error;
+      end.message = "cannot write the answer to line " + std::to_string(end.answers + 1) + ": " + write_detail();
+      return end;
+    }
+    ++end.answers;
+  }
+  try {
+    in.setstate(std::ios::eofbit);
+  } catch (...) {  // `in` has exceptions enabled
+  }
+  return end;
+}
+
+/// Waits until `fd` is ready for `events` (POLLIN or POLLOUT); 0 or an errno.
+int wait_for(int fd, short events) {
+  pollfd p{fd, events, 0};
+  while (::poll(&p, 1, -1) < 0)
+    if (errno != EINTR) return errno;
+  return 0;  // ready, or POLLERR / POLLHUP / POLLNVAL: the next read or write says which
+}
+
+/// read(2) on `fd` into `data`: > 0 bytes, or 0 at EOF. Retries on EINTR,
+/// polls a non-blocking fd; throws std::system_error on an error.
+std::size_t read_some(int fd, char* data, std::size_t size) {
+  for (;;) {
+    ssize_t n = ::read(fd, data, size);
+    if (n >= 0) return static_cast<std::size_t>(n);
+    int err = errno;
+    if (err == EINTR) continue;
+    if (err == EAGAIN || err == EWOULDBLOCK) err = wait_for(fd, POLLIN);
+    if (err == 0) continue;
+    throw std::system_error(std::error_code(err, std::generic_category()));
+  }
+}
+
+/// An input buffer on a file descriptor (see read_some).
+class FdInBuf : public std::streambuf {
+ public:
+  explicit FdInBuf(int fd) : fd_(fd) {}
+
+ protected:
+  int_type underflow() override {
+    if (gptr() == egptr()) {
+      std::size_t n = read_some(fd_, data_, sizeof data_);
+      if (n == 0) return traits_type::eof();
+      setg(data_, data_, data_ + n);
+    }
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  int fd_;
+  char data_[1 << 16];
+};
+
+/// An output buffer on a file descriptor: write(2) until all is written,
+/// retrying on EINTR and polling a non-blocking fd; the first error is kept
+/// (error()) and fails every later write.
+class FdOutBuf : public std::streambuf {
+ public:
+  explicit FdOutBuf(int fd) : fd_(fd) { setp(data_, data_ + sizeof data_); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    const char* p = pbase();
+    const char* stop = pptr();
+    while (error_ == 0 && p < stop) {
+      ssize_t n = ::write(fd_, p, static_cast<std::size_t>(stop - p));
+      if (n > 0) {
+        p += n;
+        continue;
+      }
+      int err = n == 0 ? EIO : errno;
+      if (err == EINTR) continue;
+      if (err == EAGAIN || err == EWOULDBLOCK) err = wait_for(fd_, POLLOUT);
+      error_ = err;
+    }
+    setp(data_, data_ + sizeof data_);
+    return error_ == 0;
+  }
+
+  int fd_;
+  int error_ = 0;
+  char data_[1 << 16];
+};
+
 }  // namespace
+
+std::optional<std::string> raw_member_text(std::string_view object_text, std::string_view key) {
+  auto t = member_text(object_text, key);
+  if (!t) return std::nullopt;
+  return without_space(*t);
+}
 
 void register_op(std::string name, Handler handler) {
   Registry& r = registry();
@@ -273,15 +524,58 @@ json answer(const json& query) {
 
 std::string answer_line(std::string_view line) {
   try {
-    return dump_line(answer_for_text(line));
+    return dump_answer(answer_for_text(line));
   } catch (...) {  // only if building the answer itself fails (e.g. out of memory)
     return R"({"error":{"code":"internal","message":"internal error: could not build the answer"}})";
   }
 }
 
-void run_oracle(std::istream& in, std::ostream& out) {
-  std::string line;
-  while (read_bounded_line(in, line)) out << answer_line(line) << '\n' << std::flush;
+std::size_t json_nesting_depth(std::string_view text) {
+  std::size_t depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+void check_json_depth(std::string_view text) {
+  if (json_nesting_depth(text) > max_json_depth)
+    throw InputError(ErrorCode::too_large, "JSON nested deeper than " + std::to_string(max_json_depth) + " levels");
+}
+
+StreamEnd run_oracle(std::istream& in, std::ostream& out) {
+  return run_stream(in, out, [] { return std::string("the output stream failed"); });
+}
+
+StreamEnd run_oracle_fd(int in_fd, int out_fd) {
+  FdInBuf in_buf(in_fd);
+  FdOutBuf out_buf(out_fd);
+  std::istream in(&in_buf);
+  std::ostream out(&out_buf);
+  return run_stream(in, out, [&out_buf] {
+    int err = out_buf.error();
+    if (err == 0) return std::string("the output stream failed");
+    std::string text = std::generic_category().message(err);
+    return err == EPIPE ? text + " (the reader closed the pipe)" : text;
+  });
+}
+
+std::string read_all_fd(int fd) {
+  std::string text;
+  char data[1 << 16];
+  while (std::size_t n = read_some(fd, data, sizeof data)) text.append(data, n);
+  return text;
 }
 
 std::string error_code_of(const json& answer) {

@@ -7,9 +7,19 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ios>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace {
 
@@ -507,6 +517,300 @@ TEST(Stream, EmptyInputGivesNoAnswers) {
   std::ostringstream out;
   io::run_oracle(in, out);
   EXPECT_EQ(out.str(), "");
+}
+
+// ---- lines at the length limit (issue 11.1) ----
+
+/// {"op":"ops","id":"xx...x"}: exactly `bytes` bytes.
+std::string ops_query_of_size(std::size_t bytes) {
+  const std::string head = R"({"op":"ops","id":")", tail = "\"}";
+  return head + std::string(bytes - head.size() - tail.size(), 'x') + tail;
+}
+
+std::vector<json> run_lines(const std::string& input) {
+  std::istringstream in(input);
+  std::ostringstream out;
+  io::run_oracle(in, out);
+  std::istringstream answers(out.str());
+  std::vector<json> a;
+  for (std::string line; std::getline(answers, line);) a.push_back(json::parse(line));
+  return a;
+}
+
+// The '\r' at byte max_line_bytes + 1 was the last byte kept of an overlong
+// line, so it was stripped as a line end and the cut line was answered.
+TEST(Stream, CarriageReturnPastTheLimitIsContent) {
+  const std::string full = ops_query_of_size(io::max_line_bytes);
+  std::vector<json> a = run_lines(full + "\rmore\n" + R"({"op":"ops","id":9})" + "\n");
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(code_of(a[0]), "too_large") << a[0].dump().substr(0, 200);
+  EXPECT_EQ(a[1]["id"], 9);
+  a = run_lines(full + "\r\r\n");  // the first '\r' is content: max_line_bytes + 1 bytes
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(code_of(a[0]), "too_large");
+}
+
+TEST(Stream, LimitCountsContentNotTheLineEnd) {
+  const std::string full = ops_query_of_size(io::max_line_bytes);
+  for (const std::string& end : {std::string("\r\n"), std::string("\n"), std::string("\r"), std::string()}) {
+    std::vector<json> a = run_lines(full + end);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_EQ(code_of(a[0]), "") << "line end of " << end.size() << " bytes";
+    EXPECT_EQ(a[0]["id"].get<std::string>().size(), io::max_line_bytes - 20);
+  }
+  for (const std::string& extra : {std::string(" "), std::string("x"), std::string(" \r")}) {
+    std::vector<json> a = run_lines(full + extra + "\n" + R"({"op":"ops","id":9})" + "\r\n");
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(code_of(a[0]), "too_large");
+    EXPECT_EQ(a[1]["id"], 9);
+  }
+}
+
+// ---- read and write errors (issue 11.2, 11.3) ----
+
+/// Gives `text`, then throws what a failing std::filebuf throws.
+class FailingInput : public std::streambuf {
+ public:
+  explicit FailingInput(std::string text) : text_(std::move(text)) {
+    setg(text_.data(), text_.data(), text_.data() + text_.size());
+  }
+
+ protected:
+  int_type underflow() override { throw std::ios_base::failure("basic_filebuf::underflow error reading the file"); }
+
+ private:
+  std::string text_;
+};
+
+/// Accepts `room` bytes, then fails.
+class FullOutput : public std::streambuf {
+ public:
+  explicit FullOutput(std::size_t room) : room_(room) {}
+  std::string written;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    if (written.size() >= room_) return traits_type::eof();
+    written.push_back(traits_type::to_char_type(c));
+    return c;
+  }
+
+ private:
+  std::size_t room_;
+};
+
+TEST(Stream, ReadErrorEndsTheRunWithAMessage) {
+  FailingInput buf(R"({"op":"ops","id":1})" "\n" R"({"op":"ops","id")");
+  std::istream in(&buf);
+  std::ostringstream out;
+  io::StreamEnd end = io::run_oracle(in, out);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::read_error);
+  EXPECT_EQ(end.answers, 1u);
+  EXPECT_NE(end.message.find("cannot read line 2"), std::string::npos) << end.message;
+  EXPECT_NE(end.message.find("underflow error"), std::string::npos) << end.message;
+  EXPECT_EQ(json::parse(out.str())["id"], 1);
+}
+
+TEST(Stream, WriteErrorStopsReading) {
+  std::istringstream in(R"({"op":"ops","id":1})" "\n" R"({"op":"ops","id":2})" "\n" R"({"op":"ops","id":3})" "\n");
+  const std::string first = io::answer_line(R"({"op":"ops","id":1})") + "\n";
+  FullOutput buf(first.size() + 5);
+  std::ostream out(&buf);
+  io::StreamEnd end = io::run_oracle(in, out);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::write_error);
+  EXPECT_EQ(end.answers, 1u);
+  EXPECT_NE(end.message.find("cannot write the answer to line 2"), std::string::npos) << end.message;
+  EXPECT_EQ(buf.written.substr(0, first.size()), first);
+  std::string rest;
+  std::getline(in, rest);
+  EXPECT_EQ(rest, R"({"op":"ops","id":3})");  // line 3 was not read
+  EXPECT_TRUE(io::run_oracle(in, out).kind == io::StreamEnd::Kind::eof);  // nothing left to answer
+}
+
+TEST(Stream, EndsCleanlyAtEof) {
+  std::istringstream in(R"({"op":"ops"})" "\n\n");
+  std::ostringstream out;
+  io::StreamEnd end = io::run_oracle(in, out);
+  EXPECT_TRUE(end.ok());
+  EXPECT_EQ(end.answers, 2u);
+  EXPECT_EQ(end.message, "");
+}
+
+/// A pipe; both ends closed at the end of the scope.
+struct Pipe {
+  int fd[2] = {-1, -1};
+  Pipe() { EXPECT_EQ(::pipe(fd), 0); }
+  ~Pipe() {
+    close_read();
+    close_write();
+  }
+  void close_read() {
+    if (fd[0] >= 0) ::close(fd[0]);
+    fd[0] = -1;
+  }
+  void close_write() {
+    if (fd[1] >= 0) ::close(fd[1]);
+    fd[1] = -1;
+  }
+};
+
+/// A file holding `text`, open for reading at its start (unlinked).
+int file_with(const std::string& text) {
+  char name[] = "/tmp/oracle_test_XXXXXX";
+  int fd = ::mkstemp(name);
+  EXPECT_GE(fd, 0);
+  ::unlink(name);
+  EXPECT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  ::lseek(fd, 0, SEEK_SET);
+  return fd;
+}
+
+TEST(StreamFd, AnswersLikeRunOracle) {
+  const std::string input = R"({"op":"ops","id":1})" "\n" "[1]\r\n" R"({"op":"ops","id":18446744073709551616})";
+  int in = file_with(input);
+  Pipe out;
+  io::StreamEnd end = io::run_oracle_fd(in, out.fd[1]);
+  ::close(in);
+  out.close_write();
+  EXPECT_TRUE(end.ok()) << end.message;
+  EXPECT_EQ(end.answers, 3u);
+  std::string got;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(out.fd[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+  std::istringstream in_stream(input);
+  std::ostringstream expected;
+  io::run_oracle(in_stream, expected);
+  EXPECT_EQ(got, expected.str());
+}
+
+TEST(StreamFd, ClosedOrDirectoryInputIsAReadError) {
+  Pipe out;
+  int closed = ::dup(0);
+  ::close(closed);
+  io::StreamEnd end = io::run_oracle_fd(closed, out.fd[1]);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::read_error);
+  EXPECT_NE(end.message.find("Bad file descriptor"), std::string::npos) << end.message;
+  int dir = ::open("/", O_RDONLY);
+  ASSERT_GE(dir, 0);
+  end = io::run_oracle_fd(dir, out.fd[1]);
+  ::close(dir);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::read_error);
+  EXPECT_NE(end.message.find("Is a directory"), std::string::npos) << end.message;
+  EXPECT_THROW(io::read_all_fd(closed), std::system_error);
+}
+
+TEST(StreamFd, FullDiskIsAWriteError) {
+  int full = ::open("/dev/full", O_WRONLY);
+  if (full < 0) GTEST_SKIP() << "no /dev/full";
+  int in = file_with(R"({"op":"ops"})" "\n" R"({"op":"ops"})" "\n");
+  io::StreamEnd end = io::run_oracle_fd(in, full);
+  ::close(in);
+  ::close(full);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::write_error);
+  EXPECT_EQ(end.answers, 0u);
+  EXPECT_NE(end.message.find("No space left on device"), std::string::npos) << end.message;
+}
+
+TEST(StreamFd, GoneReaderIsAWriteErrorWhenSigpipeIsIgnored) {
+  struct sigaction ignore {}, old {};
+  ignore.sa_handler = SIG_IGN;
+  ASSERT_EQ(::sigaction(SIGPIPE, &ignore, &old), 0);
+  Pipe out;
+  out.close_read();
+  int in = file_with(R"({"op":"ops"})" "\n");
+  io::StreamEnd end = io::run_oracle_fd(in, out.fd[1]);
+  ::close(in);
+  ::sigaction(SIGPIPE, &old, nullptr);
+  EXPECT_EQ(end.kind, io::StreamEnd::Kind::write_error);
+  EXPECT_NE(end.message.find("Broken pipe"), std::string::npos) << end.message;
+}
+
+// A non-blocking stdout whose reader is slow: write(2) says EAGAIN; the
+// answers are waited on, not dropped.
+TEST(StreamFd, NonBlockingOutputIsWaitedOn) {
+  const std::size_t lines = 3000;  // about 500 KB of answers, several pipe buffers
+  std::string input;
+  for (std::size_t n = 0; n < lines; ++n) input += R"({"op":"ops","id":)" + std::to_string(n) + "}\n";
+  int in = file_with(input);
+  Pipe out;
+  ASSERT_EQ(::fcntl(out.fd[1], F_SETFL, ::fcntl(out.fd[1], F_GETFL) | O_NONBLOCK), 0);
+  std::string got;
+  std::thread reader([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the pipe fills up first
+    char buf[1024];
+    for (ssize_t n; (n = ::read(out.fd[0], buf, sizeof buf)) > 0;) {
+      got.append(buf, static_cast<std::size_t>(n));
+      if (got.size() % 65536 < 1024) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  io::StreamEnd end = io::run_oracle_fd(in, out.fd[1]);
+  out.close_write();
+  reader.join();
+  ::close(in);
+  EXPECT_TRUE(end.ok()) << end.message;
+  EXPECT_EQ(end.answers, lines);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(got.begin(), got.end(), '\n')), lines);
+  EXPECT_EQ(got.substr(got.rfind('\n', got.size() - 2) + 1), io::answer_line(R"({"op":"ops","id":2999})") + "\n");
+}
+
+// ---- the id comes back as written (issue 11.8) ----
+
+std::string id_text_in(const std::string& answer) {
+  std::size_t at = answer.find("\"id\":");
+  if (at == std::string::npos) return "<no id>";
+  // The answers below put "id" before "op" and other keys, or last.
+  std::size_t end = answer.find(",\"op\":", at);
+  if (end == std::string::npos) end = answer.size() - 1;
+  return answer.substr(at + 5, end - at - 5);
+}
+
+TEST(Ids, NumbersComeBackDigitForDigit) {
+  for (const char* id : {"18446744073709551616", "18446744073709551617", "-9223372036854775809", "1E2", "1e2",
+                         "100.0", "1.50", "-0", "0.1", "123456789012345678901234567890", "7", "-3", "2.5e-3"}) {
+    std::string line = std::string(R"({"op":"ops","id":)") + id + "}";
+    EXPECT_EQ(id_text_in(io::answer_line(line)), id) << line;
+    line = std::string(R"({"id": )") + id + R"( , "op":"nope"})";  // an error answer, spaces around
+    EXPECT_EQ(id_text_in(io::answer_line(line)), id) << line;
+  }
+  EXPECT_NE(io::answer_line(R"({"op":"ops","id":18446744073709551616})"),
+            io::answer_line(R"({"op":"ops","id":18446744073709551617})"));
+}
+
+TEST(Ids, StructuredIdsComeBackAsWrittenWithoutSpaces) {
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"op":"ops","id": {"b" : 1E2, "a":[ 18446744073709551616 , "x \u0041\"}" ]} })")),
+            R"({"b":1E2,"a":[18446744073709551616,"x \u0041\"}"]})");
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"op":"ops","id":"caf\u00e9"})")), R"("caf\u00e9")");
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"op":"ops","id":"é"})")), R"("é")");
+  EXPECT_EQ(id_text_in(io::answer_line("{\"op\":\"ops\",\"id\":\t[true,\r\nnull, false]}")), "[true,null,false]");
+  // The last of repeated keys, as nlohmann keeps; an escaped key; ids nested elsewhere are not the id.
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"id":1E0,"op":"ops","id":2E0})")), "2E0");
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"op":"ops","\u0069d":3E0})")), "3E0");
+  EXPECT_EQ(id_text_in(io::answer_line(R"({"x":{"id":5E0},"op":"ops","y":["id",6],"id":7E0})")), "7E0");
+  EXPECT_EQ(id_text_in(io::answer_line("\xEF\xBB\xBF{\"op\":\"ops\",\"id\":8E0}")), "8E0");
+}
+
+// Apart from the id's text, answers are nlohmann's compact dump, byte for byte.
+TEST(Ids, AnswersAreOtherwiseUnchanged) {
+  const std::vector<std::string> lines = {
+      R"({"op":"ops","id":7})",
+      R"({"op":"ops","id":{"a":[2,"x"],"b":1}})",  // ids written compact, keys sorted, numbers as nlohmann writes them
+      R"({"op":"nope","id":"x"})",
+      R"({"op":"motion","id":[1,2],"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"1/5"})",
+      R"({"op":"motion","id":null,"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":0.2})",
+      R"({"op":"ops"})",
+      R"({"op":"motion","t": )",
+      "[1]",
+  };
+  for (const auto& line : lines) {
+    std::string answer = io::answer_line(line);
+    json parsed = json::parse(answer);
+    EXPECT_EQ(answer, parsed.dump(-1, ' ', false, json::error_handler_t::replace)) << line;
+  }
+  json a = json::parse(io::answer_line(R"({"op":"motion","id":1E2,"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"1/5"})"));
+  json expected = ask(triangle_query("motion"));
+  expected["id"] = 100.0;
+  EXPECT_EQ(a, expected);
 }
 
 // Junk of every kind gets one well-formed single-line answer.

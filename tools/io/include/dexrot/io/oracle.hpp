@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,13 +59,59 @@ nlohmann::json answer(const nlohmann::json& query);
 
 /// One input line -> one compact answer line (no newline in it). Never throws.
 /// A blank or whitespace-only line gets a parse error; a line longer than
-/// max_line_bytes, or nested deeper than max_json_depth, gets too_large.
+/// max_line_bytes, or nested deeper than max_json_depth, gets too_large. The
+/// query's top-level "id" comes back as the JSON text the line wrote for it
+/// (numbers digit for digit, e.g. 1E2 or 18446744073709551616), with only the
+/// whitespace between its tokens removed; the rest is nlohmann's compact dump.
 std::string answer_line(std::string_view line);
 
+/// Deepest nesting of JSON arrays and objects in `text` (outside strings): the
+/// guard answer_line applies before parsing, as copying and printing parsed
+/// JSON recurse once per level.
+std::size_t json_nesting_depth(std::string_view text);
+
+/// Throws dexrot::InputError(too_large) when json_nesting_depth(text) exceeds
+/// max_json_depth (the oracle's check and message; `dexrot draw` applies it too).
+void check_json_depth(std::string_view text);
+
+/// The JSON text of the top-level member `key` of the object `object_text`
+/// (valid JSON), without the whitespace between its tokens: what answer_line
+/// echoes for "id". The last one when the key repeats; nullopt when absent.
+std::optional<std::string> raw_member_text(std::string_view object_text, std::string_view key);
+
+/// How run_oracle ended.
+struct StreamEnd {
+  enum class Kind {
+    eof,          ///< the input ended and every answer was written
+    read_error,   ///< reading the input failed (e.g. EBADF, EISDIR)
+    write_error,  ///< writing an answer failed (e.g. ENOSPC, EPIPE)
+  };
+  Kind kind = Kind::eof;
+  std::string message;      ///< what failed, for one line on stderr ("" at eof)
+  std::size_t answers = 0;  ///< answer lines written (and flushed)
+  bool ok() const { return kind == Kind::eof; }
+};
+
 /// Reads lines until EOF; writes one answer line per input line (a final line
-/// without '\n' counts; a trailing '\r' is dropped) and flushes after each.
-/// Memory per line is bounded by max_line_bytes.
-void run_oracle(std::istream& in, std::ostream& out);
+/// without '\n' counts; a '\r' right before the line's end is dropped, then
+/// the length limit applies) and flushes after each. Memory per line is bounded
+/// by max_line_bytes. Stops at the first read error (an exception thrown by
+/// in's buffer) or write error (`out` failing on the write or flush of an
+/// answer) and reports it; never throws.
+StreamEnd run_oracle(std::istream& in, std::ostream& out);
+
+/// run_oracle on file descriptors, as `dexrot oracle` runs on 0 and 1: read(2)
+/// and write(2), retried on EINTR; a non-blocking descriptor is waited on with
+/// poll(2), so no answer is dropped. An I/O error (closed descriptor, directory,
+/// disk full, EPIPE when SIGPIPE is ignored, ...) ends the run, its errno text
+/// in the message. With SIGPIPE at its default, a closed reader kills the
+/// process (quietly) on the next write.
+StreamEnd run_oracle_fd(int in_fd, int out_fd);
+
+/// All bytes of the file descriptor `fd` up to EOF, read like run_oracle_fd
+/// reads (EINTR retried, a non-blocking fd polled). Throws std::system_error
+/// on a read error.
+std::string read_all_fd(int fd);
 
 /// {"error": {"code": code, "message": message}}, plus "id"/"op" copied from
 /// `query` when it is an object that has them (op only when it is a string).
