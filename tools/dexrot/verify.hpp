@@ -18,7 +18,9 @@ struct VerifyOptions {
 };
 
 /// Returns the process exit code: 0 when every claim got a verdict (holding or
-/// failing; failures are results), 1 when a claim was vacuous or errored.
+/// failing; failures are results), 1 when a claim was vacuous or errored, 2
+/// when an output directory (--report, --write-corpus) cannot be used or
+/// written (checked before any work starts).
 int run_verify(const VerifyOptions& opts);
 
 }  // namespace dexrot::tool
