@@ -13,6 +13,8 @@
 #include "dexrot/io/ops_robust.hpp"
 #include "dexrot/survival.hpp"
 
+#include <map>
+
 namespace dexrot::support {
 
 using io::to_json;
@@ -414,6 +416,79 @@ Outcome check_finger_bound(const json& q) {
   return o;
 }
 
+/// "Such an algorithm for rotations of angles > 2 pi performed by a three
+/// finger hand requires complete revolutions of the fingers." With three
+/// fingers on a triangle each finger keeps its edge (the released finger is
+/// the next pusher, on its own edge). From a safe start, run the steps until
+/// the body has turned by more than 2 pi; a finger on edge e then winds about
+/// the body's centroid by the total rotation plus delta_e, the principal
+/// angle from its first to its last body direction seen from the centroid
+/// (|delta_e| < pi: an edge subtends less than pi from an interior point, so
+/// the per-step changes telescope). Holds iff some finger winds by >= 2 pi.
+json three_finger_query(Source& src) {
+  std::vector<Pt> verts = gen_pythagorean_polygon(src, 3);
+  ConvexPolygon<Q> poly(verts);
+  StepGraph<Q> g(poly);
+  json q = {{"op", "robust"}, {"polygon", to_json(verts)}};
+  if (!g.nodes().empty()) q["start"] = {{"node", 0}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
+  return q;
+}
+
+Outcome check_three_finger(const json& q) {
+  if (!q.contains("start")) return not_met("no node with regions");
+  Decided d(q);
+  if (d.poly.size() != 3) return not_met("the three-finger statement is about a triangle");
+  if (d.g.basis().size() > 1) return not_met("irrational edge lengths");
+  if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
+  const auto& c = *d.res.cycle;
+  const Interval<Q>& J = c.invariant;
+  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
+  if (!IntervalOps<Q>(d.g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
+  auto s = d.g.parameter(c.start, x);
+  if (!s) return not_met("irrational start");
+  std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
+  seq.resize(seq.size() - 2);
+  GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, 12);
+  const AngleValue<Q> full = AngleValue<Q>{Vec2<Q>(Q(1), Q(0)), 1};  // 2 pi
+  // The first prefix of steps whose total magnitude exceeds 2 pi.
+  std::size_t steps = 0;
+  AngleValue<Q> total = AngleValue<Q>::zero();
+  for (const auto& st : r.steps) {
+    if (!st.end_contacts) return not_met("an irrational blocked pose");
+    total = st.total;
+    ++steps;
+    AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) < 0 ? -total : total;
+    if (full < mag) break;
+  }
+  AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) < 0 ? -total : total;
+  if (!(full < mag)) return not_met("the gait did not turn by more than 2 pi in 12 steps");
+  const Pt centroid = (d.poly.vertex(0) + d.poly.vertex(1) + d.poly.vertex(2)) / Q(3);
+  // Each edge's finger: its body point at the start and after the last step.
+  const auto& first = r.steps.front();
+  std::map<std::size_t, Pt> start_at = {{first.fixed_first.edge, first.fixed_first.point},
+                                        {first.fixed_second.edge, first.fixed_second.point},
+                                        {first.pusher.edge, first.pusher.point}};
+  const auto& last = r.steps[steps - 1];
+  std::array<std::size_t, 3> last_edges = {last.fixed_first.edge, last.fixed_second.edge, last.pusher.edge};
+  json windings = json::array();
+  bool revolves = false;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::size_t e = last_edges[a];
+    Vec2<Q> d0 = start_at.at(e) - centroid, d1 = (*last.end_contacts)[a] - centroid;
+    Vec2<Q> rel{dot(d1, d0), cross(d0, d1)};  // d1 * conj(d0): the principal angle delta_e
+    AngleValue<Q> delta = AngleValue<Q>::from_direction(rel);
+    if (sign_of(rel.y) < 0) delta.turns = -1;  // (-pi, 0): arg in [pi, 2pi) minus one turn
+    AngleValue<Q> winding = total + delta;
+    AngleValue<Q> wmag = compare(winding, AngleValue<Q>::zero()) < 0 ? -winding : winding;
+    revolves = revolves || !(wmag < full);
+    windings.push_back({{"edge", e}, {"winding", to_json(winding)}});
+  }
+  Outcome o = met(revolves, {{"steps", steps}, {"total", to_json(total)}, {"windings", windings}, {"oracle", d.oracle()}});
+  mark_degeneracies(o, polygon_degeneracies(d.poly));
+  return o;
+}
+
 }  // namespace
 
 std::vector<Claim> robust_claims() {
@@ -463,6 +538,11 @@ std::vector<Claim> robust_claims() {
                "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
                "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",
                "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
+  c.push_back({"A.finger_bound", "three_finger_revolves",
+               "a three-finger rotation of a triangle by more than 2 pi (each finger keeps its edge) winds some finger "
+               "about the body by at least 2 pi",
+               "robust", E::to_find_out, three_finger_query, check_three_finger});
+  c.back().assesses_degeneracy = true;
   c.push_back({"A.finger_bound", "four_finger_bounded",
                "along the four-finger gait from a safe start the fingers' plane positions stay in a bounded set (the "
                "body's plane pose after one period of the gait is not a nonzero translation)",
