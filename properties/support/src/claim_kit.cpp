@@ -74,6 +74,23 @@ void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies) {
   o.tags.push_back(degeneracies.empty() ? "non-degenerate" : "degenerate");
 }
 
+std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c, const Q& lambda) {
+  const Interval<Q>& J = c.invariant;
+  if (J.lo.infinite || J.hi.infinite) return std::string("unbounded invariant interval");
+  SafeStart out;
+  out.sigma = J.lo.x + lambda * (J.hi.x - J.lo.x);
+  if (!IntervalOps<Q>(g.basis()).contains(J, out.sigma)) out.sigma = Q(1, 2) * (J.lo.x + J.hi.x);
+  auto s = g.parameter(c.start, out.sigma);
+  if (!s) return std::string("irrational start");
+  out.s = *s;
+  const EdgeTriple t = g.nodes()[c.start].t;
+  out.edges = {t.j, t.k};
+  for (std::size_t li : c.links) out.edges.push_back(g.links()[li].to.k);
+  out.edges.resize(c.links.size());  // the cycle returns to its start triple: the sequence is cyclic
+  out.sense = g.links()[c.links.front()].rotation.sense;
+  return out;
+}
+
 bool in_unit_interval(const Q& s) { return sign_of(s) >= 0 && sign_of(s - 1) <= 0; }
 
 }  // namespace dexrot::support

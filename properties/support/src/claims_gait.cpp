@@ -180,19 +180,16 @@ PolygonGait polygon_gait(const std::vector<Pt>& verts, std::size_t which, const 
   SurvivalResult<Q> res = survive(g);
   if (!res.cycle || !res.cycle->positive_length) return {nullptr, "the containing triangle itself is not robust"};
   const auto& c = *res.cycle;
-  const Interval<Q>& J = c.invariant;
-  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
-  if (!IntervalOps<Q>(g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
-  auto s = g.parameter(c.start, x);
-  if (!s) return {nullptr, "an irrational start"};
+  auto st = safe_start(g, c, lambda);
+  if (auto* why = std::get_if<std::string>(&st)) return {nullptr, *why};
+  const SafeStart& ss = std::get<SafeStart>(st);
   const EdgeTriple t = g.nodes()[c.start].t;
-  Pt V = tri.edge_point(t.j, *s), W = foot(V, tri.edge_line(t.k));
-  std::vector<std::size_t> seq = {edge_of[t.j], edge_of[t.k]};
-  for (std::size_t li : c.links) seq.push_back(edge_of[g.links()[li].to.k]);
-  seq.resize(c.links.size());  // the cycle returns to its start triple: the sequence is cyclic
+  Pt V = tri.edge_point(t.j, ss.s), W = foot(V, tri.edge_line(t.k));
+  std::vector<std::size_t> seq;  // T's cycle of edges, read as the polygon's
+  for (std::size_t e : ss.edges) seq.push_back(edge_of[e]);
   AngleValue<Q> request = AngleValue<Q>::zero();
   request.turns = 1000;
-  if (g.links()[c.links.front()].rotation.sense < 0) request = -request;
+  if (ss.sense < 0) request = -request;
   json q = {{"op", "gait"}, {"polygon", to_json(verts)}, {"edges", seq}, {"P", to_json(V)}, {"Q", to_json(W)},
             {"angle", to_json(request)}, {"mode", "robust"}, {"max_steps", 100},
             {"triangle", which % tris.size()}, {"lambda", to_json(lambda)}};

@@ -311,17 +311,12 @@ Outcome check_gait_agrees(const json& q) {
   if (d.robust() && d.res.cycle && d.res.cycle->positive_length) {
     // Survivors: a rational point of the certificate's invariant interval, around the cycle.
     const auto& c = *d.res.cycle;
-    const Interval<Q>& J = c.invariant;
-    if (J.lo.infinite || J.hi.infinite) return not_met("unbounded invariant interval");
-    RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
-    if (!iops.contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
-    auto s = d.g.parameter(c.start, x);
-    if (!s) return not_met("irrational start");
+    auto st = safe_start(d.g, c, lambda);
+    if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
+    const SafeStart& ss = std::get<SafeStart>(st);
     if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
-    std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
-    seq.resize(seq.size() - 2);  // the cycle returns to its start triple: the sequence is cyclic
-    GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, 100);
-    w["start"] = x.text(d.g.basis());
+    GaitResult<Q> r = gait_from(d.g, c.start, ss.s, ss.edges, ss.sense, 100);
+    w["start"] = ss.sigma.text(d.g.basis());
     w["steps"] = r.steps.size();
     w["reason"] = r.reason;
     Outcome o = met(r.steps.size() == 100 && r.reason.rfind("step limit", 0) == 0, w);
@@ -384,18 +379,13 @@ Outcome check_finger_bound(const json& q) {
   if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
   const auto& c = *d.res.cycle;
   if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
-  const Interval<Q>& J = c.invariant;
-  if (J.lo.infinite || J.hi.infinite) return not_met("unbounded invariant interval");
   const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
-  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
-  if (!IntervalOps<Q>(d.g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
-  auto s = d.g.parameter(c.start, x);
-  if (!s) return not_met("irrational start");
-  const bool one_lap = c.lap(x) == x;  // identity lap, or the reflection's centre
+  auto st = safe_start(d.g, c, lambda);
+  if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
+  const SafeStart& ss = std::get<SafeStart>(st);
+  const bool one_lap = c.lap(ss.sigma) == ss.sigma;  // identity lap, or the reflection's centre
   const std::size_t L = c.links.size() * (one_lap ? 1 : 2);
-  std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
-  seq.resize(seq.size() - 2);
-  GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, L);
+  GaitResult<Q> r = gait_from(d.g, c.start, ss.s, ss.edges, ss.sense, L);
   if (r.steps.size() != L) return not_met("the gait stopped before one period: " + r.reason);
   Pose<Q> T = Pose<Q>::identity();
   for (const auto& st : r.steps) {
@@ -441,15 +431,11 @@ Outcome check_three_finger(const json& q) {
   if (d.g.basis().size() > 1) return not_met("irrational edge lengths");
   if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
   const auto& c = *d.res.cycle;
-  const Interval<Q>& J = c.invariant;
   const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
-  RootSpan<Q> x = J.lo.x + lambda * (J.hi.x - J.lo.x);
-  if (!IntervalOps<Q>(d.g.basis()).contains(J, x)) x = Q(1, 2) * (J.lo.x + J.hi.x);
-  auto s = d.g.parameter(c.start, x);
-  if (!s) return not_met("irrational start");
-  std::vector<std::size_t> seq = edge_sequence(d.g, c.start, c.links);
-  seq.resize(seq.size() - 2);
-  GaitResult<Q> r = gait_from(d.g, c.start, *s, seq, d.g.links()[c.links.front()].rotation.sense, 12);
+  auto st = safe_start(d.g, c, lambda);
+  if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
+  const SafeStart& ss = std::get<SafeStart>(st);
+  GaitResult<Q> r = gait_from(d.g, c.start, ss.s, ss.edges, ss.sense, 12);
   const AngleValue<Q> full = AngleValue<Q>{Vec2<Q>(Q(1), Q(0)), 1};  // 2 pi
   // The first prefix of steps whose total magnitude exceeds 2 pi.
   std::size_t steps = 0;

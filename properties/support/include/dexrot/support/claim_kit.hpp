@@ -8,7 +8,10 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/support/generators.hpp"
+#include "dexrot/survival.hpp"
 #include "dexrot/tracking.hpp"
+
+#include <variant>
 
 namespace dexrot::support {
 
@@ -37,6 +40,18 @@ std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly);
 
 /// Adds the degeneracies to the outcome and to its witness ("degeneracies").
 void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies);
+
+/// A rational start inside a cycle certificate's invariant interval (at
+/// fraction lambda, or its midpoint when that end is open), with the cyclic
+/// edge sequence of the certificate's cycle and its sense: where a gait that
+/// the model calls safe begins. A reason instead when there is none.
+struct SafeStart {
+  RootSpan<Q> sigma;                ///< arc length on the start node's middle edge
+  Q s;                              ///< its edge parameter
+  std::vector<std::size_t> edges;   ///< the cycle's edges, cyclic (step t uses edges t, t+1, t+2)
+  int sense = 1;                    ///< of the cycle's first step (+1 ccw)
+};
+std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c, const Q& lambda);
 
 /// True iff 0 <= s <= 1.
 bool in_unit_interval(const Q& s);
