@@ -176,6 +176,23 @@ std::string parse_error_message(const json::exception& e) {
 
 bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
+/// Whether the bytes of JSON text fed one by one lie inside a string literal
+/// (escapes included): the one lexer of the scanners below.
+struct StringTracker {
+  bool in_string = false, escaped = false;
+  /// Feeds c; true when c is structural (outside every string, not a quote).
+  bool structural(char c) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      return false;
+    }
+    if (c == '"') in_string = true;
+    return !in_string;
+  }
+};
+
 std::size_t skip_space(std::string_view s, std::size_t i) {
   while (i < s.size() && is_json_space(s[i])) ++i;
   return i;
@@ -186,19 +203,15 @@ std::size_t skip_space(std::string_view s, std::size_t i) {
 /// literal. Iterative (the depth was checked, but nothing here recurses).
 std::size_t skip_value(std::string_view s, std::size_t i) {
   std::size_t depth = 0;
-  bool in_string = false, escaped = false;
+  StringTracker str;
   for (; i < s.size(); ++i) {
     char c = s[i];
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') {
-        in_string = false;
-        if (depth == 0) return i + 1;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
+    const bool was_in_string = str.in_string;
+    if (!str.structural(c)) {
+      if (was_in_string && !str.in_string && depth == 0) return i + 1;  // a string value ended
+      continue;
+    }
+    if (c == '[' || c == '{') {
       ++depth;
     } else if (c == ']' || c == '}') {
       if (depth == 0) return i;  // the end of the enclosing object: a number or literal ended here
@@ -214,19 +227,9 @@ std::size_t skip_value(std::string_view s, std::size_t i) {
 std::string without_space(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  bool in_string = false, escaped = false;
-  for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (is_json_space(c)) {
-      continue;
-    }
-    out.push_back(c);
-  }
+  StringTracker str;
+  for (char c : text)
+    if (!(str.structural(c) && is_json_space(c))) out.push_back(c);
   return out;
 }
 
@@ -532,19 +535,11 @@ std::string answer_line(std::string_view line) {
 
 std::size_t json_nesting_depth(std::string_view text) {
   std::size_t depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
+  StringTracker str;
   for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
+    if (!str.structural(c)) continue;
+    if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+    else if ((c == ']' || c == '}') && depth > 0) --depth;
   }
   return deepest;
 }
