@@ -353,37 +353,47 @@ Chain<FT> follow(const StepGraph<FT>& g, std::size_t node, RootSpan<FT> sigma,
   return c;
 }
 
+/// From sigma in W_level(node), the chain of `level` steps that the survival
+/// sets promise: each step the first valid one (choice rule order) landing in
+/// the next lower W. Shorter only if the sets break that promise.
+template <class FT>
+Chain<FT> descend(const StepGraph<FT>& g, const SurvivalResult<FT>& res, std::size_t node, RootSpan<FT> x,
+                  std::size_t level) {
+  SetOps<FT> ops = g.ops();
+  IntervalOps<FT> iops(g.basis());
+  Chain<FT> c;
+  c.start = node;
+  c.rotation = AngleValue<FT>::zero();
+  c.positions.push_back(x);
+  for (std::size_t m = level; m > 0; --m) {
+    std::optional<std::size_t> pick;
+    for (std::size_t li : g.nodes()[node].out) {
+      const StepLink<FT>& L = g.links()[li];
+      if (iops.contains(L.domain, x) && ops.contains(res.W[m - 1][g.target(li)], L.map(x))) {
+        pick = li;
+        break;
+      }
+    }
+    if (!pick) break;
+    const StepLink<FT>& L = g.links()[*pick];
+    x = L.map(x);
+    node = g.target(*pick);
+    c.links.push_back(*pick);
+    c.positions.push_back(x);
+    c.rotation = c.rotation + L.rotation.angle();
+  }
+  return c;
+}
+
 /// A longest chain when the survival sets empty at round M: a start in
 /// W_{M-1} and M - 1 steps, each landing in the next lower W.
 template <class FT>
 std::optional<Chain<FT>> longest_chain(const StepGraph<FT>& g, const SurvivalResult<FT>& res) {
   if (!res.empty_round || *res.empty_round == 0) return std::nullopt;
   const std::size_t M = *res.empty_round;
-  SetOps<FT> ops = g.ops();
-  IntervalOps<FT> iops(g.basis());
   const auto& top = res.W[M - 1];
-  for (std::size_t a = 0; a < top.size(); ++a) {
-    if (top[a].empty()) continue;
-    Chain<FT> c;
-    c.start = a;
-    c.rotation = AngleValue<FT>::zero();
-    RootSpan<FT> x = some_point(top[a], g.basis());
-    c.positions.push_back(x);
-    std::size_t node = a;
-    for (std::size_t m = M - 1; m > 0; --m) {
-      for (std::size_t li : g.nodes()[node].out) {
-        const StepLink<FT>& L = g.links()[li];
-        if (!iops.contains(L.domain, x) || !ops.contains(res.W[m - 1][g.target(li)], L.map(x))) continue;
-        x = L.map(x);
-        node = g.target(li);
-        c.links.push_back(li);
-        c.positions.push_back(x);
-        c.rotation = c.rotation + L.rotation.angle();
-        break;
-      }
-    }
-    return c;
-  }
+  for (std::size_t a = 0; a < top.size(); ++a)
+    if (!top[a].empty()) return descend(g, res, a, some_point(top[a], g.basis()), M - 1);
   return std::nullopt;
 }
 

@@ -305,7 +305,6 @@ Outcome check_gait_agrees(const json& q) {
   const std::size_t a = q.at("start").at("node").get<std::size_t>();
   const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
   if (d.g.basis().size() > 1) return not_met("irrational edge lengths: the gait's poses are not all rational");
-  IntervalOps<Q> iops(d.g.basis());
   SetOps<Q> ops = d.g.ops();
   json w = {{"oracle", d.oracle()}};
   if (d.robust() && d.res.cycle && d.res.cycle->positive_length) {
@@ -327,25 +326,16 @@ Outcome check_gait_agrees(const json& q) {
   const StepNode<Q>& node = d.g.nodes()[a];
   const Q s = node.r2.lo + (node.r2.hi - node.r2.lo) * lambda;
   const RootSpan<Q> x0 = d.g.arc(a, s);
-  if (node.t.j != node.t.k && d.g.polygon().edge_point(node.t.j, s) == foot(d.g.polygon().edge_point(node.t.j, s), d.g.polygon().edge_line(node.t.k)))
+  const Pt V = d.g.polygon().edge_point(node.t.j, s);
+  if (V == foot(V, d.g.polygon().edge_line(node.t.k)))
     return not_met("the start is at the corner: the two fixed fingers coincide (no grip)");
   std::size_t m = 0;
   while (m + 1 < d.res.W.size() && ops.contains(d.res.W[m + 1][a], x0)) ++m;
   if (m + 1 == d.res.W.size() && !d.res.empty_round) return not_met("the start survives every computed round");
-  std::vector<std::size_t> links;
-  RootSpan<Q> x = x0;
-  std::size_t at = a;
-  for (std::size_t level = m; level > 0; --level) {
-    for (std::size_t li : d.g.nodes()[at].out) {
-      const StepLink<Q>& L = d.g.links()[li];
-      if (!iops.contains(L.domain, x) || !ops.contains(d.res.W[level - 1][d.g.target(li)], L.map(x))) continue;
-      links.push_back(li);
-      x = L.map(x);
-      at = d.g.target(li);
-      break;
-    }
-  }
+  Chain<Q> model = descend(d.g, d.res, a, x0, m);
+  std::vector<std::size_t> links = model.links;
   if (links.size() != m) return not_met("model chain incomplete (a W set without a witness step)");
+  const std::size_t at = links.empty() ? a : d.g.target(links.back());
   if (d.g.nodes()[at].out.empty()) return not_met("the chain ends at a triple without Lemma 5 steps");
   links.push_back(d.g.nodes()[at].out.front());  // the step that must fail
   if (!one_sense(d.g, links)) return not_met("the chain mixes senses (the gait turns one way)");
