@@ -66,12 +66,29 @@ std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly) {
   return out;
 }
 
+std::vector<std::string> contact_degeneracies(const ConvexPolygon<Q>& poly, std::initializer_list<Pt> contacts) {
+  std::vector<std::string> out = polygon_degeneracies(poly);
+  for (const Pt& x : contacts)
+    for (std::size_t v = 0; v < poly.size(); ++v)
+      if (x == poly.vertex(v)) {
+        out.push_back("contact on a vertex");
+        return out;
+      }
+  return out;
+}
+
 void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies) {
   std::sort(degeneracies.begin(), degeneracies.end());
   degeneracies.erase(std::unique(degeneracies.begin(), degeneracies.end()), degeneracies.end());
   o.degeneracies = degeneracies;
   if (o.hypothesis) o.witness["degeneracies"] = degeneracies;
   o.tags.push_back(degeneracies.empty() ? "non-degenerate" : "degenerate");
+}
+
+std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links) {
+  std::vector<std::size_t> seq = {g.nodes()[a].t.j, g.nodes()[a].t.k};
+  for (std::size_t li : links) seq.push_back(g.links()[li].to.k);
+  return seq;
 }
 
 std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c, const Q& lambda) {
@@ -83,9 +100,7 @@ std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const Cyc
   auto s = g.parameter(c.start, out.sigma);
   if (!s) return std::string("irrational start");
   out.s = *s;
-  const EdgeTriple t = g.nodes()[c.start].t;
-  out.edges = {t.j, t.k};
-  for (std::size_t li : c.links) out.edges.push_back(g.links()[li].to.k);
+  out.edges = edge_sequence(g, c.start, c.links);
   out.edges.resize(c.links.size());  // the cycle returns to its start triple: the sequence is cyclic
   out.sense = g.links()[c.links.front()].rotation.sense;
   return out;

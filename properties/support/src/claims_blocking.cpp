@@ -437,10 +437,7 @@ Outcome check_l4(const json& q, bool any_blocked) {
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
   // Degeneracies: a finger on a vertex, |PQ| at an end of Delta, a start
   // already blocked, an end in a tie, perpendicular or parallel edges.
-  std::vector<std::string> deg = polygon_degeneracies(poly);
-  for (const Pt& x : {P, Qp})
-    for (std::size_t v = 0; v < poly.size(); ++v)
-      if (x == poly.vertex(v)) deg.push_back("contact on a vertex");
+  std::vector<std::string> deg = contact_degeneracies(poly, {P, Qp});
   if (d2 == r->delta12[0] || d2 == r->delta12[1]) deg.push_back("distance at an end of Delta");
   if (ev->start_blocked_i || ev->start_blocked_j) deg.push_back("start already blocked");
   if (ev->kind == EventKind::tie) deg.push_back("events tie");
@@ -516,11 +513,8 @@ std::optional<ChainStart> chain_start(const json& q, std::string* why) {
 /// end of r2 (a region boundary), |VW| at an end of Delta_Omega.
 std::vector<std::string> l5_degeneracies(const json& q) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
-  std::vector<std::string> out = polygon_degeneracies(poly);
   Pt V = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
-  for (const Pt& x : {V, W})
-    for (std::size_t v = 0; v < poly.size(); ++v)
-      if (x == poly.vertex(v)) out.push_back("contact on a vertex");
+  std::vector<std::string> out = contact_degeneracies(poly, {V, W});
   const json& f = q.at("from");
   long long fi = f[0].get<long long>(), fj = f[1].get<long long>(), fk = f[2].get<long long>();
   long long l = io::index_field(q, "k");

@@ -146,9 +146,7 @@ Outcome check_gait(const json& q, GaitReading reading) {
   Outcome o = met(holds, witness);
   o.tags.push_back(steps.size() > 3 ? "more than 3 steps" : "at most 3 steps");
   if (!acute_triangle(poly)) o.tags.push_back("not acute");
-  std::vector<std::string> deg = polygon_degeneracies(poly);
-  for (std::size_t v = 0; v < poly.size(); ++v)
-    if (P == poly.vertex(v) || Qp == poly.vertex(v)) deg.push_back("contact on a vertex");
+  std::vector<std::string> deg = contact_degeneracies(poly, {P, Qp});
   for (const auto& st : steps)
     if (st.at("event") == "tie") deg.push_back("events tie");
   mark_degeneracies(o, deg);

@@ -126,10 +126,7 @@ Outcome check_printed_u(const json& q, PrintedReading which) {
                           {"oracle", {{"u", to_json(pose.u)}}}});
   if (which == PrintedReading::corrected) o.holds = keeps && u == pose.u;  // the same unique u as the core's
   if (sign_of(t) != 0) o.tags.push_back("t != 0");
-  std::vector<std::string> deg = polygon_degeneracies(g.polygon());
-  for (const Pt& x : {g.P(), g.Q()})
-    for (std::size_t v = 0; v < g.polygon().size(); ++v)
-      if (x == g.polygon().vertex(v)) deg.push_back("contact on a vertex");
+  std::vector<std::string> deg = contact_degeneracies(g.polygon(), {g.P(), g.Q()});
   if (t == 1 || t == -1) deg.push_back("quarter turn");
   mark_degeneracies(o, deg);
   return o;
@@ -185,10 +182,7 @@ Outcome check_lemma2(const json& q) {
 /// Degeneracies of a grip instance: the polygon's, a fixed finger on a
 /// vertex, the pusher (edge parameter sC, when given) at an end of its edge.
 std::vector<std::string> grip_degeneracies(const Grip<Q>& g, std::optional<Q> sC = std::nullopt) {
-  std::vector<std::string> deg = polygon_degeneracies(g.polygon());
-  for (const Pt& x : {g.P(), g.Q()})
-    for (std::size_t v = 0; v < g.polygon().size(); ++v)
-      if (x == g.polygon().vertex(v)) deg.push_back("contact on a vertex");
+  std::vector<std::string> deg = contact_degeneracies(g.polygon(), {g.P(), g.Q()});
   if (sC && (sign_of(*sC) == 0 || *sC == 1)) deg.push_back("pusher on a vertex");
   return deg;
 }

@@ -270,13 +270,6 @@ json gait_model_query(Source& src) {
   return q;
 }
 
-/// The edge sequence of a chain of steps from node `a`: j, k, then each step's pusher edge.
-std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links) {
-  std::vector<std::size_t> seq = {g.nodes()[a].t.j, g.nodes()[a].t.k};
-  for (std::size_t li : links) seq.push_back(g.links()[li].to.k);
-  return seq;
-}
-
 /// Runs the robust four-finger gait from the blocked configuration of node a
 /// at sigma along `seq` for at most max_steps steps, in the sense `sense`.
 GaitResult<Q> gait_from(const StepGraph<Q>& g, std::size_t a, const Q& s, const std::vector<std::size_t>& seq,

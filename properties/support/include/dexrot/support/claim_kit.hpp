@@ -38,6 +38,9 @@ Outcome not_met(std::string why);
 /// The polygon's degeneracies: "right angle", "parallel edges", "perpendicular edges".
 std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly);
 
+/// The polygon's degeneracies plus "contact on a vertex" when one of `contacts` is a vertex.
+std::vector<std::string> contact_degeneracies(const ConvexPolygon<Q>& poly, std::initializer_list<Pt> contacts);
+
 /// Adds the degeneracies to the outcome and to its witness ("degeneracies").
 void mark_degeneracies(Outcome& o, std::vector<std::string> degeneracies);
 
@@ -51,6 +54,9 @@ struct SafeStart {
   std::vector<std::size_t> edges;   ///< the cycle's edges, cyclic (step t uses edges t, t+1, t+2)
   int sense = 1;                    ///< of the cycle's first step (+1 ccw)
 };
+/// The edge sequence of a chain of steps from node `a`: j, k, then each step's pusher edge.
+std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links);
+
 std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c, const Q& lambda);
 
 /// True iff 0 <= s <= 1.
