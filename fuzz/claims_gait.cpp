@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto claims =
-      dexrot::fuzz::claims_by_label("claims_gait", {"A.four_finger_gait [failure_explained]"});
+      dexrot::fuzz::claims_by_label("claims_gait", {"A.four_finger_gait [failure_explained]", "A.four_finger_gait [non_robust_acute]"});
   dexrot::fuzz::run_claim_group("claims_gait", claims, data, size);
   return 0;
 }

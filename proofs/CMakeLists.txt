@@ -16,6 +16,7 @@ add_executable(dexrot_proofs
   corollary11_test.cpp
   lemma2_test.cpp
   step_map_test.cpp
+  blocked_kinematics_test.cpp
   model_consistency_test.cpp)
 target_link_libraries(dexrot_proofs PRIVATE dexrot::symbolic GTest::gtest_main)
 gtest_discover_tests(dexrot_proofs TEST_PREFIX "proofs." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS proofs TIMEOUT 120)

@@ -58,7 +58,7 @@ Rational r(const char* text) { return dexrot::parse_rational<Rational>(text); }
 /// A rational of an answer ("p/q") or of a query (also a JSON integer).
 Rational q(const json& v) {
   if (v.is_number_integer()) return Rational(v.get<long long>());
-  return dexrot::parse_rational<Rational>(v.get<std::string>());
+  return dexrot::parse_rational<Rational>(v.get<std::string>(), std::size_t(-1));  // answers may exceed the input limit
 }
 V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
 V vec(long long x, long long y) { return {Rational(x), Rational(y)}; }
@@ -1027,6 +1027,42 @@ TEST(Gait, ExactModeStopsAtTheRequest) {
   ASSERT_EQ(b["steps"].size(), 2u);
   EXPECT_EQ(b["steps"][1]["event"], "blocked_j");
   EXPECT_GT(cmp_ang(ang(b["total"]), Ang{vec(0, 1), 0}), 0);
+}
+
+// Slip mode (the paper's non-robust algorithm): from a start that the robust
+// gait cannot use, the fingers are reassigned at every event - including
+// contacts about to slide off, some stopped just short of an irrational event -
+// and the total is exactly the request.
+TEST(Gait, SlipModeReassignsAtEveryEventAndStopsAtTheRequest) {
+  json q = query(
+      R"({"op":"gait","polygon":[["-2","1/4"],["1","-2"],["1","3/2"]],"edges":[0,1,2],"P":["-1/2","-7/8"],"Q":["1","-1/4"],"angle":{"z":["0","2"],"turns":1},"mode":"slip","max_steps":48})");
+  json a = ask(q);
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["reached"], true);
+  std::size_t leaves = 0, shorts = 0, zero = 0;
+  for (const auto& st : a["steps"]) {
+    leaves += st["event"] == "leaves";
+    shorts += st.contains("stopped_short");
+    zero += same_direction(pt(st["rotation"]["z"]), vec(1, 0));
+    EXPECT_TRUE(st.contains("end_contacts"));
+  }
+  EXPECT_GT(leaves, 0u);
+  EXPECT_GT(shorts, 0u);
+  EXPECT_GT(zero, 0u);
+  EXPECT_EQ(a["steps"].back()["event"], "partial");
+  Ang total = ang(a["total"]);
+  EXPECT_EQ(total.turns, 1);
+  EXPECT_TRUE(same_direction(total.z, vec(0, 1)));  // exactly 2 pi + pi/2
+  // The robust gait from the same start stops at once (G reaches P first).
+  q["mode"] = "robust";
+  EXPECT_EQ(ask(q)["reached"], false);
+}
+
+TEST(Gait, SlipModeIsParsedAndBadModesAreNot) {
+  json q = query(R"({"op":"gait","polygon":[[0,0],[14,0],[5,12]],"edges":[0,2,1],"P":[7,0],"Q":["5/2",6],"angle":{"t":"1"},"mode":"slip"})");
+  EXPECT_EQ(code_of(ask(q)), "");
+  q["mode"] = "slippy";
+  EXPECT_EQ(code_of(ask(q)), "parse");
 }
 
 // Clockwise: edges in ccw order (0, 1, 2), a negative request -(2pi + pi/2).

@@ -69,7 +69,8 @@ GaitRequest<FT> gait_request(const json& query) {
   GaitMode mode = GaitMode::robust;
   if (query.contains("mode")) {
     if (query["mode"] == "exact") mode = GaitMode::exact;
-    else if (query["mode"] != "robust") throw_parse("mode", "expected \"robust\" or \"exact\"");
+    else if (query["mode"] == "slip") mode = GaitMode::slip;
+    else if (query["mode"] != "robust") throw_parse("mode", "expected \"robust\", \"exact\" or \"slip\"");
   }
   std::size_t max_steps = 64;
   if (query.contains("max_steps")) {
@@ -104,7 +105,8 @@ json gait_op(const json& query) {
               {"partial", s.partial},
               {"equilibrium_start", s.equilibrium_start},
               {"equilibrium_end", s.equilibrium_end}};
-    if (s.partial || reaches(s.event, EventKind::blocked_j)) {
+    if (s.stopped_short) j["stopped_short"] = true;
+    if (s.partial || reaches(s.event, EventKind::blocked_j) || q.mode == GaitMode::slip) {
       j["rotation"] = to_json(s.rotation);
       j["total"] = to_json(s.total);
     }

@@ -97,13 +97,15 @@ std::string to_text(const FT& x) {
 inline constexpr std::size_t max_rational_chars = 512;
 
 /// Parses "-3/4", "5", "+7", "0.125", "-.5", "12." exactly. Throws InputError(parse)
-/// on anything else, InputError(too_large) above max_rational_chars.
+/// on anything else, InputError(too_large) above `limit` characters (the input
+/// limit max_rational_chars; readers of the oracle's own answers, which may be
+/// longer, pass a larger one).
 template <class FT>
-FT parse_rational(std::string_view text) {
-  if (text.size() > max_rational_chars)
+FT parse_rational(std::string_view text, std::size_t limit = max_rational_chars) {
+  if (text.size() > limit)
     throw InputError(ErrorCode::too_large,
                      "rational has " + std::to_string(text.size()) + " characters; the limit is " +
-                         std::to_string(max_rational_chars));
+                         std::to_string(limit));
   auto fail = [&](const char* why) -> FT {
     throw InputError(ErrorCode::parse,
                      std::string("bad rational \"") + std::string(text.substr(0, 64)) + "\": " + why);

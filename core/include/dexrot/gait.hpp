@@ -22,8 +22,25 @@
 // the step at which the total reaches the request (it may overshoot: that is
 // what sensing-only control does). Mode `exact` stops the last step part way,
 // exactly at the requested total, when no event comes first.
+//
+// Mode `slip` is the paper's non-robust algorithm (section 2.2, steps 1-4,
+// "precalculating the amount of slip"): a step ends at its first event of any
+// kind - the body is blocked (G reaches either fixed finger) or a contact is
+// about to slide off its edge - and the fingers are reassigned there, as the
+// text says ("the rotation can continue until one of the fingers is about to
+// slide off its edge, or until the triangle can no longer move. At such a
+// point ... assigning one of the previously fixed fingers to push"). The end
+// pose is the event's when its half-angle tangent is rational; otherwise the
+// precalculated slip stops the step at the rational half-angle tangent just
+// short of the event (within 2^-32 of it, relative: bracket.hpp), so every
+// pose stays rational and every contact stays on its closed edge. A step that
+// cannot move at all (a contact at an edge end that would leave at once) turns
+// by zero and the fingers are reassigned; three such steps in a row (every
+// role tried from the same configuration) stop the gait as stuck. The last
+// step stops exactly at the requested total, as in mode `exact`.
 #pragma once
 
+#include "dexrot/bracket.hpp"
 #include "dexrot/events.hpp"
 
 #include <optional>
@@ -32,7 +49,7 @@
 
 namespace dexrot {
 
-enum class GaitMode { robust, exact };
+enum class GaitMode { robust, exact, slip };
 
 template <class FT>
 struct GaitFinger {
@@ -48,6 +65,7 @@ struct GaitStep {
   GaitFinger<FT> pusher;                     ///< at the tracking foot M at the step's start
   TrackingEvent<FT> event;                   ///< what ended the step (unless partial)
   bool partial = false;                      ///< exact mode: stopped at the requested total
+  bool stopped_short = false;                ///< slip mode: stopped at a rational t just short of an irrational event
   AngleValue<FT> rotation;                   ///< signed rotation of this step
   AngleValue<FT> total;                      ///< signed total after this step
   bool equilibrium_start = false;            ///< three force lines concurrent at the start
@@ -133,6 +151,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
   AngleValue<FT> turned = zero;                           // magnitude so far
   out.total = zero;
   int free_finger = 0;
+  int stalled = 0;  // slip mode: consecutive steps without motion
+  std::optional<std::pair<Contact, int>> near_end;  // slip mode: a contact stopped just short of this edge end
   for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
     if (s == max_steps) {
       out.reason = "step limit of " + std::to_string(max_steps) + " reached";
@@ -161,8 +181,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     step.event = first_event(g, c, out.sense);
     const TrackingEvent<FT>& ev = step.event;
     AngleValue<FT> left = goal - turned;
-    // Exact mode: does the request end inside this step, before its event?
-    if (mode == GaitMode::exact) {
+    // Exact and slip modes: does the request end inside this step, before its event?
+    if (mode != GaitMode::robust) {
       bool before_pi = compare(left, AngleValue<FT>::from_direction(Vec2<FT>(FT(-1), FT(0)))) <= 0 && left.turns == 0;
       if (before_pi) {
         ExtendedSurd<FT> t_left = detail::half_tangent_of(left.z);
@@ -183,6 +203,61 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
           break;
         }
       }
+    }
+    if (mode == GaitMode::slip) {
+      // The step ends at its event (any kind), or just short of it when the
+      // event's pose is irrational; a contact at an end that leaves at once: no motion.
+      Rotation<FT> R_end;
+      // A contact that the previous step stopped just short of an edge end sits
+      // at that end in the exact configuration; when it is this step's first
+      // event, leaving over the same end, it would leave at once there: no motion.
+      const bool leaves_at_once =
+          ev.at_start || (near_end && ev.kind == EventKind::leaves && ev.contact == near_end->first && ev.end == near_end->second);
+      if (leaves_at_once) {
+        R_end = Rotation<FT>{};
+      } else if (ev.t.is_infinite()) {
+        R_end = Rotation<FT>{FT(-1), FT(0)};
+      } else if (auto tr = ev.t.value.rational()) {
+        R_end = rotation_from_half_tangent(*tr);
+      } else {
+        R_end = rotation_from_half_tangent(rational_short_of(ev.t.value, 32));
+        step.stopped_short = true;
+      }
+      const bool moved = !leaves_at_once;
+      AngleValue<FT> rot = AngleValue<FT>::from_direction(Vec2<FT>(R_end.c, R_end.s));
+      if (!ccw && moved) rot.turns = -1;  // theta in [-pi, 0)
+      step.rotation = rot;
+      turned = turned + (ccw ? rot : -rot);
+      out.total = out.total + step.rotation;
+      step.total = out.total;
+      Pose<FT> end = g.pose_for(R_end);
+      TrackingState<FT> st = tracking_state(g, c, end);
+      Point2<FT> Pb = end.to_body(P), Qb = end.to_body(Q), Rb = end.to_body(st.M);
+      step.end_contacts = std::array<Point2<FT>, 3>{Pb, Qb, Rb};
+      step.equilibrium_end = detail::concurrent_at(g, c, end, Rb);
+      out.steps.push_back(step);
+      stalled = moved ? 0 : stalled + 1;
+      if (stalled == 3) {
+        out.reason = "step " + std::to_string(s) + ": stuck, three consecutive steps cannot move (a contact at an "
+                     "end of its edge would leave at once)";
+        return out;
+      }
+      if (compare(turned, goal) >= 0) break;
+      // The contact left near an end moves with its finger: P is released, Q becomes P, R becomes Q.
+      if (step.stopped_short && ev.kind == EventKind::leaves) near_end = std::make_pair(ev.contact, ev.end);
+      if (near_end) {
+        if (near_end->first == Contact::P) near_end.reset();
+        else near_end->first = near_end->first == Contact::Q ? Contact::P : Contact::Q;
+      }
+      edges = {b, c, sequence[(s + 3) % p]};
+      P = Qb;
+      Q = Rb;
+      free_finger = (free_finger + 1) % 4;
+      if (P == Q) {
+        out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
+        return out;
+      }
+      continue;
     }
     if (!reaches(ev, EventKind::blocked_j)) {
       out.steps.push_back(step);

@@ -52,6 +52,8 @@ const std::vector<std::string>& failing_labels() {
       "D1.acute_exists [corner_some_k]",
       "L3.blocked_mechanics [compressive_reactions]",
       "L3.blocked_mechanics [iff_containing_triangle]",
+      "L3.blocked_mechanics [push_moves_before]",
+      "L3.blocked_mechanics [push_further_no_motion]",
       "S2.3.containing_triangle [least_area_more_edges_more]",
       "S2.3.containing_triangle [least_area_not_fewer]",
       "S2.3.polygon_gait [triangle_safe_start]",
@@ -61,6 +63,7 @@ const std::vector<std::string>& failing_labels() {
       "A.four_finger_gait [robust_acute]",
       "A.four_finger_gait [robust_any]",
       "A.four_finger_gait [exact_acute]",
+      "A.four_finger_gait [non_robust_any]",
   };
   return labels;
 }
@@ -100,8 +103,10 @@ const std::vector<Headline>& headlines() {
        "the triangle algorithm's own safe starts (its survival sets), carried to the polygon by its containing triangle"},
       {"A.finger_bound [four_finger_bounded]",
        "'to bound the finger motions, we use a four finger hand', on the gait's own safe starts"},
-      {"A.four_finger_gait [failure_explained]",
-       "the robust mode requires the conditions of lemmas 3 and 5 at every step; every failure is a step outside them"},
+      {"A.four_finger_gait [non_robust_any]",
+       "the algorithm of section 2.2 as printed (steps 1-4: precalculated slip, fingers reassigned at every block or "
+       "contact about to slide off) on the triangle it is given; the robust version needs lemma 3's condition, so its "
+       "readings are variants"},
   };
   return h;
 }

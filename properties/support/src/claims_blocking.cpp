@@ -5,6 +5,7 @@
 // back along its own motion, so every start has |PQ| in Delta_{r1,r2}.
 #include "dexrot/support/claim_kit.hpp"
 
+#include "dexrot/bracket.hpp"
 #include "dexrot/containing.hpp"
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
@@ -272,6 +273,108 @@ Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
   if (P == V || V == W) deg.push_back("two fingers coincide");
   if (lambda == 0 || lambda == 1) deg.push_back("start at an end of r2");
   if (sign_of(alpha) == 0 || sign_of(beta) == 0) deg.push_back("a zero reaction");
+  mark_degeneracies(o, deg);
+  return o;
+}
+
+// ---------------- L3.blocked_mechanics, kinematic: does the push still move the body?
+//
+// The tracking motion is Lemma 1's one-parameter motion with the pusher kept at
+// the foot M of G on e_k (force lines concurrent). In the body frame the grip
+// centre G_b turns about the corner X of e_i, e_j at constant distance, by the
+// body's own rotation: G_b(theta) - X = Rot(theta) (G_b(0) - X) (MODEL.md
+// section 16; proofs/blocked_kinematics_test.cpp). The pusher's place on its
+// edge, s_M = projection of G_b on e_k, is therefore a sinusoid in theta whose
+// turning points are where X G_b is parallel to e_k. Advancing the pusher one
+// way drives the body exactly as long as s_M is monotone.
+//  push_moves_before       from the start to the block s_M has no turning
+//                          point: pushing one way drives the body to the block;
+//  push_further_no_motion  at the block s_M turns, so advancing the pusher
+//                          further cannot continue the motion ("f_3 can no
+//                          longer cause motion by pushing", read kinematically).
+// Every decision is cross-checked on exact rational samples of the motion
+// (s_M at the start, before and after the block, contacts on their edges), so
+// the derivation is tested on every case; a contradiction is a logic_error.
+
+json l4_query(Source& src);
+
+/// The angle from direction a to direction b, turning in `sense`, in [0, 2 pi).
+AngleValue<Q> turn_between(const Vec2<Q>& a, const Vec2<Q>& b, Sense sense) {
+  Q d = dot(a, b), c = cross(a, b);
+  return AngleValue<Q>::from_direction(Vec2<Q>(d, sense == Sense::ccw ? c : Q(-c)));
+}
+
+enum class PushReading { moves_before, further_no_motion };
+
+Outcome check_push_motion(const json& q, PushReading reading) {
+  std::string why;
+  auto ev = event_of(q, &why);
+  if (!ev) return not_met(why);
+  Grip<Q> g = io::grip_from_query<Q>(q);
+  const ConvexPolygon<Q>& poly = g.polygon();
+  const std::size_t k = k_of(q, g);
+  const Sense sense = io::sense_field(q);
+  if (ev->kind != EventKind::blocked_j && ev->kind != EventKind::blocked_i)
+    return not_met(ev->kind == EventKind::tie ? "the block ties with another event (a contact at an end of its edge)"
+                                              : "the motion ends with a contact leaving its edge, not blocked");
+  if (ev->start_blocked_i || ev->start_blocked_j) return not_met("the start is already blocked");
+  if (!ev->t.is_finite() || !ev->angle) return not_met("the block is at a half turn (t infinite)");
+  const Pose<Q> start = Pose<Q>::identity();
+  const Vec2<Q> v0 = g.grip_centre(start) - g.corner_body();
+  if (v0.x == 0 && v0.y == 0) return not_met("G at the corner X of e_i, e_j (no circle)");
+  const Vec2<Q> d = poly.direction(k);
+  const AngleValue<Q> block = sense == Sense::ccw ? *ev->angle : -*ev->angle;  // |theta_b|
+  const AngleValue<Q> d_plus = turn_between(v0, d, sense), d_minus = turn_between(v0, -d, sense);
+  const AngleValue<Q> turning = compare(d_plus, d_minus) <= 0 ? d_plus : d_minus;  // first turning point
+  const bool at_start = compare(turning, AngleValue<Q>::zero()) == 0;
+  // The turning point after the start (when the start itself is one, the next is half a turn on).
+  const AngleValue<Q> next = at_start ? (compare(d_plus, d_minus) <= 0 ? d_minus : d_plus) : turning;
+  const int vs_block = compare(next, block);
+  // Samples: s_M at the start, at a rational t before the block and (when the
+  // motion goes on monotonically) at a rational t after it.
+  const Surd<Q>& tb = ev->t.value;
+  auto s_at = [&](const Q& t) { return tracking_state(g, k, g.pose_at(t)).s_M; };
+  const Q s0 = tracking_state(g, k, start).s_M;
+  const Q t_before = rational_short_of(tb, 40), s_before = s_at(t_before);
+  json witness = {{"theta_block", to_json(block)}, {"theta_turning", to_json(next)},
+                  {"turning_direction", to_json(compare(d_plus, d_minus) <= 0 ? d : Vec2<Q>(-d))},
+                  {"samples", {{{"t", "0"}, {"sM", to_json(s0)}}, {{"t", to_json(t_before)}, {"sM", to_json(s_before)}}}},
+                  {"oracle", event_json(*ev)}};
+  std::string stability_tag;
+  if (vs_block > 0) {
+    // No turning point up to the block: s_M must move strictly one way.
+    if (sign_of(Q(s_before - s0)) == 0) throw std::logic_error("push_motion: s_M constant before the block");
+    // Stability (Corollary 2.1): a pusher displaced along +d_k from M turns the
+    // body counterclockwise (torque |d_k|^2 > 0), so the foot follows it iff
+    // s_M increases with the signed counterclockwise angle.
+    const bool stable = sign_of(Q(s_before - s0)) == (sense == Sense::ccw ? 1 : -1);
+    witness["stable"] = stable;
+    stability_tag = stable ? "driven stably" : "unstable equilibrium";
+    // After the block, until the turning point: a rational t past it with every contact on its edge.
+    const int dir = sign_of(Q(s_before - s0));
+    bool found = false;
+    for (int bits = 8; bits <= 64 && !found; bits += 8) {
+      const Q t_after = rational_beyond(tb, bits);
+      const Pose<Q> pose = g.pose_at(t_after);
+      const Q sM = tracking_state(g, k, pose).s_M;
+      const Q sP = poly.edge_parameter(g.i(), pose.to_body(g.P())), sQ = poly.edge_parameter(g.j(), pose.to_body(g.Q()));
+      auto inside = [](const Q& x) { return sign_of(x) > 0 && sign_of(Q(x - 1)) < 0; };
+      const AngleValue<Q> a_after = AngleValue<Q>::from_half_tangent(t_after);
+      const AngleValue<Q> turned = sense == Sense::ccw ? a_after : -a_after;
+      if (!(inside(sP) && inside(sQ) && inside(sM) && compare(turned, next) < 0)) continue;
+      if (sign_of(Q(sM - s_before)) != dir) throw std::logic_error("push_motion: s_M turned between samples");
+      found = true;
+      witness["samples"].push_back({{"t", to_json(t_after)}, {"sM", to_json(sM)}, {"sP", to_json(sP)}, {"sQ", to_json(sQ)}});
+    }
+    witness["continues_past_block"] = found;
+  }
+  bool holds = reading == PushReading::moves_before ? vs_block >= 0 : vs_block == 0;
+  Outcome o = met(holds, witness);
+  o.tags.push_back(vs_block < 0 ? "turns before the block" : vs_block == 0 ? "turns at the block" : "monotone past the block");
+  o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
+  if (!stability_tag.empty()) o.tags.push_back(stability_tag);
+  std::vector<std::string> deg = contact_degeneracies(poly, {g.P(), g.Q()});
+  if (at_start) deg.push_back("start at a turning point");
   mark_degeneracies(o, deg);
   return o;
 }
@@ -611,6 +714,7 @@ Outcome check_n_bound(const json& q, BoundReading reading) {
   Outcome o = met(worst <= poly.size(), {{"n", poly.size()}, {"worst", worst}, {"worst_chain", worst_chain},
                                          {"oracle", {{"robust", true}}}});
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  mark_degeneracies(o, polygon_degeneracies(poly));
   return o;
 }
 
@@ -653,6 +757,20 @@ std::vector<Claim> blocking_claims() {
                "e_i, e_j, e_k bound a triangle containing the polygon",
                "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q, true); },
                {"containing triple", "not a containing triple"}});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"L3.blocked_mechanics", "push_moves_before",
+               "'before them, the push moves the body': along the tracking motion from a start with |PQ| in Delta to "
+               "its block, the pusher's place on its edge is strictly monotone, so pushing one way drives the body "
+               "all the way to the block",
+               "reach", E::to_find_out, l4_query,
+               [](const json& q) { return check_push_motion(q, PushReading::moves_before); },
+               {"monotone past the block"}});
+  c.back().assesses_degeneracy = true;
+  c.push_back({"L3.blocked_mechanics", "push_further_no_motion",
+               "'f_3 can no longer cause motion by pushing', kinematically: at the block the pusher's place on its "
+               "edge turns, so advancing the pusher further cannot continue the motion",
+               "reach", E::to_find_out, l4_query,
+               [](const json& q) { return check_push_motion(q, PushReading::further_no_motion); }});
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocking", "printed_literal",
                "A acute, P, Q, tracking strictly inside: clockwise with |PQ| < h_B, or counterclockwise with |PQ| < h_C, "
@@ -714,6 +832,8 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"T.n_bound", "cycle_length",
                "the cycle that the choice-rule iteration enters has at most n triples", "decide", E::to_find_out,
                decide_query, [](const json& q) { return check_n_bound(q, BoundReading::cycle_length); }});
+  for (auto& x : c)
+    if (x.id == "T.n_bound") x.assesses_degeneracy = true;
   return c;
 }
 

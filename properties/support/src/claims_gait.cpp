@@ -19,7 +19,9 @@ using io::to_json;
 
 namespace {
 
-enum class GaitReading { robust_acute, robust_any, exact_acute, failure_explained };
+enum class GaitReading { robust_acute, robust_any, exact_acute, failure_explained, slip_acute, slip_any };
+
+bool is_slip(GaitReading r) { return r == GaitReading::slip_acute || r == GaitReading::slip_any; }
 
 bool acute_triangle(const ConvexPolygon<Q>& p) {
   if (p.size() != 3) return false;
@@ -39,27 +41,53 @@ json gait_query(Source& src, GaitReading reading) {
       {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
   auto edges = orders[src.pick(6)];
   Pt P = poly.edge_point(edges[0], gen_open_unit_parameter(src));
-  Pt Qp = foot(P, poly.edge_line(edges[1]));
+  // The robust readings start blocked with G at P; the non-robust algorithm
+  // (slip) starts from any grip of its fixed fingers.
+  Pt Qp = is_slip(reading) ? poly.edge_point(edges[1], gen_open_unit_parameter(src)) : foot(P, poly.edge_line(edges[1]));
   AngleValue<Q> request = AngleValue<Q>::from_half_tangent(Q(1 + src.range(0, 7), 1 + src.range(0, 3)));
   request.turns += src.range(0, 1);
   Sense sense = Sense::ccw;
-  if (poly.on_edge(edges[1], Qp) && P != Qp)
+  if (is_slip(reading)) {
+    if (src.pick(2)) sense = Sense::cw;
+  } else if (poly.on_edge(edges[1], Qp) && P != Qp) {
     if (auto s = sense_towards(Grip<Q>(poly, (long long)edges[0], (long long)edges[1], P, Qp), EventKind::blocked_j))
       sense = *s;
+  }
   if (sense == Sense::cw) request = -request;
   return {{"op", "gait"},           {"polygon", to_json(tri)},   {"edges", edges},
           {"P", to_json(P)},        {"Q", to_json(Qp)},          {"angle", to_json(request)},
-          {"mode", reading == GaitReading::exact_acute ? "exact" : "robust"}};
+          {"mode", reading == GaitReading::exact_acute ? "exact" : is_slip(reading) ? "slip" : "robust"},
+          {"max_steps", is_slip(reading) ? 48 : 64}};
 }
 
-AngleValue<Q> angle_from(const json& a) {
-  return {io::point_from_json<Q>(a.at("z"), "z"), a.at("turns").get<std::int64_t>()};
+
+/// A point of the oracle's answer ([x, y] of exact rational strings). Answers
+/// may hold longer values than the input limit (a long slip gait), so this
+/// reader has none.
+Pt answer_point(const json& v) {
+  auto r = [](const json& x) { return parse_rational<Q>(x.get<std::string>(), std::size_t(-1)); };
+  return {r(v.at(0)), r(v.at(1))};
+}
+
+AngleValue<Q> angle_from(const json& a) { return {answer_point(a.at("z")), a.at("turns").get<std::int64_t>()}; }
+
+/// The last moving step of a gait answer turned by less than 2 atan(2^-20):
+/// the steps vanish (the stall of a slip gait that left a contact just short
+/// of its edge end: MODEL.md section 13).
+bool steps_vanish(const json& steps) {
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    AngleValue<Q> r = angle_from(it->at("rotation"));
+    if (r == AngleValue<Q>::zero()) continue;
+    AngleValue<Q> mag = compare(r, AngleValue<Q>::zero()) < 0 ? -r : r;
+    return compare(mag, AngleValue<Q>::from_half_tangent(Q(1, 1 << 20))) < 0;
+  }
+  return false;
 }
 
 /// The independent checks of one step of the oracle's answer; "" when all hold.
 std::string step_problem(const ConvexPolygon<Q>& poly, const json& step, std::size_t n) {
   auto finger = [&](const json& f) {
-    return std::make_pair(static_cast<std::size_t>(f.at("edge").get<long long>()), io::point_from_json<Q>(f.at("point"), "point"));
+    return std::make_pair(static_cast<std::size_t>(f.at("edge").get<long long>()), answer_point(f.at("point")));
   };
   auto [a, P] = finger(step.at("fixed")[0]);
   auto [b, Qp] = finger(step.at("fixed")[1]);
@@ -73,7 +101,7 @@ std::string step_problem(const ConvexPolygon<Q>& poly, const json& step, std::si
   if (!step.at("equilibrium_start").get<bool>()) return at + "the oracle reports no equilibrium at the start";
   if (step.contains("end_contacts")) {
     const json& e = step["end_contacts"];
-    Pt Pe = io::point_from_json<Q>(e[0], "P"), Qe = io::point_from_json<Q>(e[1], "Q"), Re = io::point_from_json<Q>(e[2], "R");
+    Pt Pe = answer_point(e[0]), Qe = answer_point(e[1]), Re = answer_point(e[2]);
     if (!poly.on_edge(a, Pe) || !poly.on_edge(b, Qe) || !poly.on_edge(c, Re)) return at + "an end contact is off its edge";
     if (!step.at("equilibrium_end").get<bool>()) return at + "no equilibrium at the end";
   }
@@ -92,7 +120,7 @@ Outcome check_failure_explained(const json& q, const ConvexPolygon<Q>& poly) {
   const json& last = steps.back();
   auto edge = [](const json& f) { return static_cast<long long>(f.at("edge").get<std::size_t>()); };
   long long b = edge(last.at("fixed")[0]), c = edge(last.at("fixed")[1]), a = edge(last.at("pusher"));
-  Pt V = io::point_from_json<Q>(last.at("fixed")[0].at("point"), "V"), W = io::point_from_json<Q>(last.at("fixed")[1].at("point"), "W");
+  Pt V = answer_point(last.at("fixed")[0].at("point")), W = answer_point(last.at("fixed")[1].at("point"));
   auto from = blocking_regions(poly, a, b, c), to = blocking_regions(poly, b, c, a);
   std::optional<std::array<Q, 2>> omega;
   if (from && to) omega = lemma5_overlap(*from, *to);
@@ -107,7 +135,8 @@ Outcome check_failure_explained(const json& q, const ConvexPolygon<Q>& poly) {
 
 Outcome check_gait(const json& q, GaitReading reading) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
-  if (reading != GaitReading::robust_any && !acute_triangle(poly)) return not_met("not an acute triangle");
+  if (reading != GaitReading::robust_any && reading != GaitReading::slip_any && !acute_triangle(poly))
+    return not_met("not an acute triangle");
   if (reading == GaitReading::failure_explained) return check_failure_explained(q, poly);
   if (poly.size() != 3) return not_met("the four-finger algorithm of section 2.2 is for triangles");
   Pt P = io::point_field<Q>(q, "P"), Qp = io::point_field<Q>(q, "Q");
@@ -116,12 +145,34 @@ Outcome check_gait(const json& q, GaitReading reading) {
   if (!poly.on_edge(a, P) || !poly.on_edge(b, Qp) || P == Qp || poly.edges_parallel(a, b))
     return not_met("the start is not a grip");
   Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
-  if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
   AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
   Sense want = compare(request, AngleValue<Q>::zero()) < 0 ? Sense::cw : Sense::ccw;
-  if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
+  if (is_slip(reading)) {
+    // Step 2 of the algorithm: the pusher starts in equilibrium, at the foot of G on its edge.
+    if (!poly.on_edge(c, foot(g.grip_centre(Pose<Q>::identity()), poly.edge_line(c))))
+      return not_met("the foot of G is off the pusher's edge: no equilibrium start");
+  } else {
+    if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
+    if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
+  }
+  if (is_slip(reading)) {
+    // A stated hypothesis: the run does not stall. A probe of 16 steps whose
+    // steps vanish is a stall (counted, not decided); every other run is
+    // decided on the query's full step limit.
+    json probe = q;
+    probe["max_steps"] = 16;
+    json a = io::answer(probe);
+    if (!a.contains("error") && !a.at("reached").get<bool>() && steps_vanish(a.at("steps")))
+      return not_met("the slip gait stalls: its steps vanish within 16 steps (a contact left just short of its edge end)");
+  }
   json answer = io::answer(q);
   if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+  // Stated hypothesis of the slip readings: the run ends within the step limit
+  // (reached, or stopped by a definite failure); a run still turning at the
+  // limit is undecided, counted apart.
+  if (is_slip(reading) && !answer.at("reached").get<bool>() &&
+      answer.at("reason").get<std::string>().find("step limit") != std::string::npos)
+    return not_met("undecided: the slip gait still turns at its step limit");
   std::string problem;
   const json& steps = answer.at("steps");
   for (std::size_t n = 0; n < steps.size() && problem.empty(); ++n) {
@@ -137,7 +188,7 @@ Outcome check_gait(const json& q, GaitReading reading) {
   AngleValue<Q> total = angle_from(answer.at("total"));
   int cmp = compare(total, request);
   bool enough = want == Sense::ccw ? cmp >= 0 : cmp <= 0;
-  if (reading == GaitReading::exact_acute) enough = cmp == 0;
+  if (reading == GaitReading::exact_acute || is_slip(reading)) enough = cmp == 0;
   bool holds = problem.empty() && reached && enough;
   json witness = {{"steps", steps.size()},
                   {"problem", problem},
@@ -145,6 +196,30 @@ Outcome check_gait(const json& q, GaitReading reading) {
   if (!reached) witness["oracle"]["reason"] = answer.at("reason");
   Outcome o = met(holds, witness);
   o.tags.push_back(steps.size() > 3 ? "more than 3 steps" : "at most 3 steps");
+  if (is_slip(reading)) {
+    // Where the non-robust algorithm reassigned: at a block, at a contact about to leave, short of an irrational event.
+    std::size_t leaves = 0, blocked = 0, short_ = 0, zero = 0;
+    for (const auto& st : steps) {
+      const std::string ev = st.at("event");
+      if (ev == "partial") continue;
+      (ev == "leaves" ? leaves : ev == "tie" ? leaves : blocked) += 1;
+      if (st.contains("stopped_short")) ++short_;
+      if (st.at("rotation") == json{{"turns", 0}, {"z", {"1", "0"}}}) ++zero;
+    }
+    if (leaves) o.tags.push_back("reassigned at a contact about to leave");
+    if (blocked) o.tags.push_back("reassigned at a block");
+    if (short_) o.tags.push_back("stopped short of an irrational event");
+    if (zero) o.tags.push_back("a step without motion");
+    o.witness["reassigned"] = {{"at_leave", leaves}, {"at_block", blocked}, {"stopped_short", short_}, {"without_motion", zero}};
+    if (!reached) {
+      const std::string why = answer.at("reason");
+      o.tags.push_back(why.find("stuck") != std::string::npos       ? "stops: stuck"
+                       : why.find("step limit") != std::string::npos ? "stops: step limit"
+                       : why.find("off its edge") != std::string::npos ? "stops: pusher start off its edge"
+                       : why.find("meet") != std::string::npos        ? "stops: fixed fingers meet"
+                                                                      : "stops: other");
+    }
+  }
   if (!acute_triangle(poly)) o.tags.push_back("not acute");
   std::vector<std::string> deg = contact_degeneracies(poly, {P, Qp});
   for (const auto& st : steps)
@@ -246,6 +321,17 @@ std::vector<Claim> gait_claims() {
                "acute triangle: with precalculated slip the last step stops part way and the total is exactly the request",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::exact_acute); },
                [](const json& q) { return check_gait(q, GaitReading::exact_acute); }, {"more than 3 steps"}});
+  c.push_back({"A.four_finger_gait", "non_robust_acute",
+               "the paper's non-robust algorithm (precalculated slip, fingers reassigned at every event: a block or a "
+               "contact about to slide off), acute triangle, any equilibrium start: reaches exactly the requested angle "
+               "(up to two turns): it never stops stuck or with a contact off its edge (runs that stall, their steps vanishing, "
+               "or still turn after 48 steps are counted apart)",
+               "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::slip_acute); },
+               [](const json& q) { return check_gait(q, GaitReading::slip_acute); },
+               {"more than 3 steps", "reassigned at a contact about to leave"}});
+  c.push_back({"A.four_finger_gait", "non_robust_any", "non_robust_acute for any triangle", "gait", E::to_find_out,
+               [](Source& s) { return gait_query(s, GaitReading::slip_any); },
+               [](const json& q) { return check_gait(q, GaitReading::slip_any); }, {"not acute"}});
   for (auto& x : c) x.assesses_degeneracy = true;
   c.push_back({"A.four_finger_gait", "failure_explained",
                "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "

@@ -157,6 +157,17 @@ bool all_contain(const ConvexPolygon<Q>& poly, const std::vector<EdgeTriangle<Q>
 
 // ------------------------------------------------------------------- checks
 
+/// The degeneracies of section 2.3's statements (MODEL.md section 12): the
+/// polygon's right angles and perpendicular edges, but not its parallel
+/// edges. The statements are about a shape class defined by parallel edges
+/// (rectangles are excepted; parallelograms are where they fail), so parallel
+/// edges are the subject of the statement, not a degeneracy of the instance.
+std::vector<std::string> shape_degeneracies(const ConvexPolygon<Q>& poly) {
+  std::vector<std::string> d = polygon_degeneracies(poly);
+  d.erase(std::remove(d.begin(), d.end(), "parallel edges"), d.end());
+  return d;
+}
+
 // printed: every convex polygon except rectangles has a containing edge-triangle.
 Outcome check_printed(const json& q) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
@@ -166,6 +177,7 @@ Outcome check_printed(const json& q) {
   Outcome o = met(holds, {{"shape", shape_of(poly)}, {"count", tris.size()}, {"triangles", triangles_witness(tris)},
                           {"oracle", oracle_fields(poly, tris)}});
   o.tags.push_back(shape_of(poly));
+  mark_degeneracies(o, shape_degeneracies(poly));
   return o;
 }
 
@@ -180,6 +192,7 @@ Outcome check_corrected(const json& q) {
   o.tags.push_back(para ? "parallelogram" : "not parallelogram");
   o.tags.push_back(n_tag(poly.size()));
   if (shape_of(poly) == "trapezoid") o.tags.push_back("trapezoid");
+  mark_degeneracies(o, shape_degeneracies(poly));
   return o;
 }
 
@@ -244,6 +257,10 @@ Outcome check_more_edges(const json& q, bool strict, bool area = false) {
                           {"oracle", oracle_fields(cut, tris_cut)}});
   o.tags.push_back(shape_of(poly));
   o.tags.push_back(k1 > k0 ? "more minimal" : k1 == k0 ? "as many minimal" : "fewer minimal");
+  // Both polygons: a cut that creates a right angle is as degenerate as one that starts with it.
+  std::vector<std::string> deg = shape_degeneracies(poly), deg_cut = shape_degeneracies(cut);
+  deg.insert(deg.end(), deg_cut.begin(), deg_cut.end());
+  mark_degeneracies(o, deg);
   return o;
 }
 

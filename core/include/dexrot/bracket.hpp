@@ -1,0 +1,80 @@
+// bracket.hpp - rational brackets of a surd: rationals lo < |x| < hi around a
+// nonzero a + b sqrt(r), as close as asked (bisection with exact comparisons).
+// Used where an algorithm may stop anywhere short of an irrational event (the
+// non-robust gait's precalculated slip, gait.hpp) and by the claim checks that
+// sample the motion on either side of an event.
+#pragma once
+
+#include "dexrot/surd.hpp"
+
+#include <utility>
+
+namespace dexrot {
+
+namespace detail {
+
+/// floor(log2 |v|) within one, for a nonzero rational (bit lengths only).
+template <class FT>
+long long log2_estimate(const FT& v) {
+  using boost::multiprecision::msb;
+  auto n = boost::multiprecision::numerator(v), d = boost::multiprecision::denominator(v);
+  if (n < 0) n = -n;
+  return static_cast<long long>(msb(n)) - static_cast<long long>(msb(d));
+}
+
+/// 2^e as an exact rational.
+template <class FT>
+FT power_of_two(long long e) {
+  FT p(1), two(2);
+  for (long long b = e < 0 ? -e : e; b > 0; --b) p *= two;  // |e| is at most a few thousand here
+  return e < 0 ? FT(FT(1) / p) : p;
+}
+
+}  // namespace detail
+
+/// Rationals 0 < lo < |x| < hi with hi - lo <= |x| 2^-bits, for x != 0.
+template <class FT>
+std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
+  const Surd<FT> m = x.sign() < 0 ? -x : x;
+  // Dyadic ends (a power of two, then bisection), so the bracket's size is its
+  // precision, not the size of x's coefficients. The start is within a few
+  // bits of |x|, from bit lengths: |a + b sqrt r| is about max(|a|, |b| sqrt r)
+  // when both terms have one sign, else |a^2 - b^2 r| / (|a| + |b| sqrt r).
+  const FT& a = m.rational_part();
+  const FT b2r = m.coefficient() * m.coefficient() * m.radicand();
+  long long e = 0;
+  if (sign_of(b2r) == 0) e = detail::log2_estimate(a);
+  else if (sign_of(a) == 0) e = detail::log2_estimate(b2r) / 2;
+  else {
+    long long ea = detail::log2_estimate(a), eb = detail::log2_estimate(b2r) / 2, big = ea > eb ? ea : eb;
+    e = sign_of(a) == sign_of(m.coefficient()) ? big : detail::log2_estimate(FT(a * a - b2r)) - big;
+  }
+  FT lo(0), hi = detail::power_of_two<FT>(e - 4);
+  while (compare(Surd<FT>(hi), m) <= 0) hi *= 2;
+  while (compare(Surd<FT>(FT(hi / 2)), m) > 0) hi /= 2;  // now |x| < hi <= 2 |x|
+  for (int n = 0; n <= bits; ++n) {
+    FT mid = (lo + hi) / 2;
+    if (compare(Surd<FT>(mid), m) < 0) lo = mid;
+    else hi = mid;
+  }
+  if (compare(Surd<FT>(hi), m) == 0) hi += hi - lo;
+  if (sign_of(lo) == 0) lo = hi / 4;
+  while (compare(Surd<FT>(lo), m) >= 0) lo /= 2;
+  return {lo, hi};
+}
+
+/// The rational strictly between 0 and x (x != 0), within |x| 2^-bits of x.
+template <class FT>
+FT rational_short_of(const Surd<FT>& x, int bits) {
+  FT lo = bracket_magnitude(x, bits).first;
+  return x.sign() < 0 ? FT(-lo) : lo;
+}
+
+/// The rational just beyond x (same sign, farther from 0), within |x| 2^-bits.
+template <class FT>
+FT rational_beyond(const Surd<FT>& x, int bits) {
+  FT hi = bracket_magnitude(x, bits).second;
+  return x.sign() < 0 ? FT(-hi) : hi;
+}
+
+}  // namespace dexrot
