@@ -43,6 +43,58 @@ TYPED_TEST(SurdTest, NormalisesRationalSquares) {
   EXPECT_THROW(Surd<FT>(q<FT>(0), q<FT>(1), q<FT>(-2)), std::domain_error);
 }
 
+// Issue 11 item 5: one value, one printed form. sqrt 2 - 1 written with the
+// radicand 2 * 53^4 (reach on the right isosceles triangle scaled by 53 gave
+// {"a":"-1","b":"1/2809","r":"15780962"}) must come out as -1 + sqrt 2.
+TYPED_TEST(SurdTest, CanonicalFormIsAFunctionOfTheValue) {
+  using FT = TypeParam;
+  Surd<FT> scaled(q<FT>(-1), q<FT>(1, 2809), q<FT>(15780962));
+  EXPECT_EQ(scaled.rational_part(), q<FT>(-1));
+  EXPECT_EQ(scaled.coefficient(), q<FT>(1));
+  EXPECT_EQ(scaled.radicand(), q<FT>(2));
+  Surd<FT> eighth(q<FT>(0), q<FT>(-1, 3), q<FT>(8, 9));  // -sqrt(8)/9 = -(2/9) sqrt 2
+  EXPECT_EQ(eighth.coefficient(), q<FT>(-2, 9));
+  EXPECT_EQ(eighth.radicand(), q<FT>(2));
+  // A square of a prime beyond the trial divisors, found by the exact square root of the cofactor.
+  using Int = std::decay_t<decltype(boost::multiprecision::numerator(FT()))>;
+  Int big("1000000007");
+  Surd<FT> hidden(q<FT>(1), FT(Int(1), big), FT(Int(3) * big * big));
+  EXPECT_EQ(hidden.coefficient(), q<FT>(1));
+  EXPECT_EQ(hidden.radicand(), q<FT>(3));
+  // A radicand with a rational non-integer part: sqrt(3/8) = (1/4) sqrt 6.
+  Surd<FT> frac(q<FT>(0), q<FT>(1), q<FT>(3, 8));
+  EXPECT_EQ(frac.coefficient(), q<FT>(1, 4));
+  EXPECT_EQ(frac.radicand(), q<FT>(6));
+  // Arithmetic keeps an operand's radicand; canonical() prints the value's form.
+  Surd<FT> sum = Surd<FT>(q<FT>(0), q<FT>(1), q<FT>(2)) + Surd<FT>(q<FT>(0), q<FT>(1), q<FT>(8));  // 3 sqrt 2
+  EXPECT_EQ(sum.canonical().coefficient(), q<FT>(3));
+  EXPECT_EQ(sum.canonical().radicand(), q<FT>(2));
+  EXPECT_EQ(sum.text(), "0 + 3*sqrt(2)");
+}
+
+// Property: a + b sqrt(r) written as a + (b/k) sqrt(r k^2) for any integer k
+// (random, 1 to 62 bits, so mostly with prime factors far beyond the trial
+// divisors) and any r (random, with square factors) has the same parts.
+TYPED_TEST(SurdTest, CanonicalFormIgnoresHowTheRadicandIsScaled) {
+  using FT = TypeParam;
+  using Int = std::decay_t<decltype(boost::multiprecision::numerator(FT()))>;
+  std::mt19937_64 rng(11);
+  int irrational = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    FT a(Int(static_cast<long long>(rng() % 2001) - 1000), Int(static_cast<long long>(rng() % 97 + 1)));
+    FT b(Int(static_cast<long long>(rng() % 2001) - 1000), Int(static_cast<long long>(rng() % 97 + 1)));
+    Int rn = Int(rng() % 5000 + 1) * Int(rng() % 50 + 1) * Int(rng() % 50 + 1);
+    FT r(rn, Int(rng() % 30 + 1));
+    Int k = Int(rng() >> (rng() % 62)) + 1;
+    Surd<FT> x(a, b, r), y(a, FT(b / FT(k)), FT(r * FT(k) * FT(k)));
+    EXPECT_EQ(y.rational_part(), x.rational_part());
+    EXPECT_EQ(y.coefficient(), x.coefficient()) << x << " vs " << y << " (k = " << k << ")";
+    EXPECT_EQ(y.radicand(), x.radicand()) << x << " vs " << y << " (k = " << k << ")";
+    irrational += !x.is_rational();
+  }
+  EXPECT_GT(irrational, 200);
+}
+
 TYPED_TEST(SurdTest, ArithmeticInOneField) {
   using FT = TypeParam;
   Surd<FT> r2(q<FT>(0), q<FT>(1), q<FT>(2)), r8(q<FT>(0), q<FT>(1), q<FT>(8));

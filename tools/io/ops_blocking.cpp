@@ -15,7 +15,8 @@ namespace {
 template <class FT>
 json surd_json(const ExtendedSurd<FT>& t) {
   if (t.is_infinite()) return t.sign() > 0 ? "inf" : "-inf";
-  return {{"a", to_json(t.value.rational_part())}, {"b", to_json(t.value.coefficient())}, {"r", to_json(t.value.radicand())}};
+  const Surd<FT> v = t.value.canonical();
+  return {{"a", to_json(v.rational_part())}, {"b", to_json(v.coefficient())}, {"r", to_json(v.radicand())}};
 }
 
 

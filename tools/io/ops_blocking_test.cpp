@@ -15,6 +15,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -484,6 +485,74 @@ TEST(Reach, RightIsoscelesMidpointsTieByHand) {
   EXPECT_TRUE(surd_is_half_tangent_of(t, z));
   EXPECT_TRUE(surd_is_root(t, Rational(1), Rational(2), Rational(-1)));  // tan(pi/8): t^2 + 2t - 1 = 0
   EXPECT_EQ(surd_sign(t), 1);
+}
+
+/// `query_text` with every coordinate of "polygon", "P" and "Q" multiplied by k (decimal text).
+json scaled_query(const std::string& query_text, const std::string& k) {
+  json qy = query(query_text);
+  Rational factor = r(k.c_str());
+  auto scale = [&](json& p) {
+    for (auto& c : p) c = dexrot::to_text(Rational(q(c) * factor));
+  };
+  for (auto& v : qy["polygon"]) scale(v);
+  scale(qy["P"]);
+  scale(qy["Q"]);
+  return qy;
+}
+
+/// The surds of a reach answer: "t" and each event's "t".
+std::vector<json> reach_surds(const json& a) {
+  std::vector<json> out{a["t"]};
+  for (const auto& e : a["events"]) out.push_back(e["t"]);
+  return out;
+}
+
+// Issue 11 item 5: scaled by 53 the right isosceles triangle printed sqrt 2 - 1
+// as {"a":"-1","b":"1/2809","r":"15780962"}.
+TEST(Reach, ScaledBy53PrintsTheSameSurd) {
+  json a = ask(scaled_query(right_isosceles_reach, "53"));
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["t"], query(R"({"a":"-1","b":"1","r":"2"})"));
+  EXPECT_EQ(reach_surds(a), reach_surds(ask(right_isosceles_reach)));
+}
+
+// Property: reach on random triangles and on the same triangles scaled by a
+// random integer k (up to 40 bits: mostly with a prime factor beyond every
+// trial divisor) prints identical surds, for every edge assignment and sense.
+TEST(Reach, SurdsAreIdenticalUnderAnyIntegerScaling) {
+  std::mt19937_64 rng(53);
+  int compared = 0, irrational = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::array<V, 3> v;
+    for (auto& p : v) p = vec(static_cast<long long>(rng() % 41) - 20, static_cast<long long>(rng() % 41) - 20);
+    Rational area = cross(v[1] - v[0], v[2] - v[0]);
+    if (area == 0) continue;
+    if (area < 0) std::swap(v[1], v[2]);
+    std::string k = std::to_string((rng() >> 24) + 2);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (i == j) continue;
+        int kk = 3 - i - j;
+        V P = v[i] + Rational(1, 2) * (v[(i + 1) % 3] - v[i]);
+        V Q = v[j] + Rational(1, 3) * (v[(j + 1) % 3] - v[j]);
+        json poly = json::array();
+        for (const auto& p : v) poly.push_back({dexrot::to_text(p.x), dexrot::to_text(p.y)});
+        for (const char* sense : {"ccw", "cw"}) {
+          json qy = {{"op", "reach"}, {"polygon", poly}, {"i", i}, {"j", j}, {"k", kk}, {"sense", sense},
+                     {"P", {dexrot::to_text(P.x), dexrot::to_text(P.y)}},
+                     {"Q", {dexrot::to_text(Q.x), dexrot::to_text(Q.y)}}};
+          json a = ask(qy);
+          if (code_of(a) != "") continue;
+          json b = ask(scaled_query(qy.dump(), k));
+          ASSERT_EQ(code_of(b), "") << b.dump();
+          EXPECT_EQ(reach_surds(b), reach_surds(a)) << qy.dump() << " scaled by " << k;
+          ++compared;
+          for (const auto& t : reach_surds(a)) irrational += t.is_object() && t["r"] != "0";
+        }
+      }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(irrational, 50);
 }
 
 // The mirror image: cw ends in {blocked_i, Q leaves at s = 1} at t = 1 - sqrt 2, angle -pi/4.

@@ -81,6 +81,45 @@ class InputError : public std::runtime_error {
   ErrorCode code_;
 };
 
+/// The trial divisors of square_split: every prime below this bound.
+inline constexpr unsigned square_split_bound = 1024;
+
+/// m = core * root^2 for an integer m > 0 (either backend's integer type),
+/// computed without factoring m: every prime p < square_split_bound is
+/// divided out (its exponent's parity goes to core, half of it to root); the
+/// cofactor L left (all its primes are above 1021) goes to root when it is a
+/// perfect square (exact integer square root), else to core.
+///
+/// Guarantee: core is square-free whenever L is 1, a perfect square, or below
+/// 1031^3 (then L is a prime, a product of two distinct primes or a prime
+/// square). Otherwise core may keep the square of a prime above 1021 (only a
+/// factorisation would find it). split is a function of m alone.
+template <class Int>
+struct SquareSplit {
+  Int core, root;
+};
+
+template <class Int>
+SquareSplit<Int> square_split(Int m) {
+  SquareSplit<Int> out{Int(1), Int(1)};
+  for (unsigned p = 2; p < square_split_bound; p += (p == 2 ? 1 : 2)) {  // 2 and the odd numbers: a composite
+    if (Int(p) * p > m) break;                                          // never divides (its primes are gone)
+    bool odd = false;
+    while (m % p == 0) {
+      m /= p;
+      if (odd) out.root *= p;
+      odd = !odd;
+    }
+    if (odd) out.core *= p;
+  }
+  Int s = boost::multiprecision::sqrt(m);  // m is now 1, a prime below 1024^2, or made of primes above 1021
+  if (s * s == m)
+    out.root *= s;
+  else
+    out.core *= m;
+  return out;
+}
+
 /// Lowest-terms text "p/q" (or "p" when q = 1) of a rational of either backend.
 template <class FT>
 std::string to_text(const FT& x) {

@@ -54,16 +54,9 @@ class RootBasis {
     using boost::multiprecision::denominator;
     using boost::multiprecision::numerator;
     Int d = denominator(q);
-    Int m = numerator(q) * d;
-    FT lambda(Int(1), d);
-    for (unsigned p = 2; p < 1000; p += (p == 2 ? 1 : 2)) {  // 2 and the odd numbers: enough to strip small squares
-      const Int p2(p * p);
-      if (p2 > m) break;
-      while (m % p2 == 0) {
-        m /= p2;
-        lambda *= FT(p);
-      }
-    }
+    SquareSplit<Int> split = square_split(Int(numerator(q) * d));  // sqrt(q) = root sqrt(core) / d
+    const Int& m = split.core;
+    FT lambda(split.root, d);
     for (std::size_t c = 0; c < r_.size(); ++c) {
       Int t = m * r_[c];
       Int s = boost::multiprecision::sqrt(t);

@@ -2,9 +2,13 @@
 // field FT (SPEC 1, "Numbers": a root of a quadratic with rational
 // coefficients, with an exact sign test and never a tolerance).
 //
-//   Surd<FT>          a + b*sqrt(r), a, b, r in FT, r >= 0. Canonical form: when
-//                     the value is rational, b = r = 0; otherwise r is not the
-//                     square of an element of FT. Arithmetic (+ - * /) is exact
+//   Surd<FT>          a + b*sqrt(r), a, b, r in FT, r >= 0. Canonical form (made
+//                     by the constructor and canonical()): when the value is
+//                     rational, b = r = 0; otherwise r is a positive integer
+//                     that is not a square, chosen from the value alone
+//                     (square_split of the numerator times the denominator
+//                     of b^2 r), so equal values have equal (a, b, r); r is
+//                     square-free under square_split's guarantee (field.hpp). Arithmetic (+ - * /) is exact
 //                     between surds of one quadratic field Q(sqrt r) (rationals
 //                     mix with anything; sqrt(8) and sqrt(2) are recognised as
 //                     one field); mixing two different fields throws
@@ -140,7 +144,8 @@ class Surd {
   /// "a", or "a + b*sqrt(r)" with lowest-terms rationals.
   std::string text() const {
     if (is_rational()) return to_text(a_);
-    return to_text(a_) + " + " + to_text(b_) + "*sqrt(" + to_text(r_) + ")";
+    Surd c = canonical();
+    return to_text(c.a_) + " + " + to_text(c.b_) + "*sqrt(" + to_text(c.r_) + ")";
   }
   friend std::ostream& operator<<(std::ostream& os, const Surd& x) { return os << x.text(); }
 
@@ -169,24 +174,29 @@ class Surd {
       r_ = 0;
       return;
     }
-    // Tidy (not a full canonical form): an integer radicand, sqrt(n/d) =
-    // sqrt(n d)/d, without the squares of small primes.
+    // The canonical form: y = b sqrt(r) is determined by the value (x = a + y
+    // with a, y^2 rational, y irrational), so q = y^2 = b^2 r is too. With
+    // q = n/d in lowest terms, sqrt(q) = sqrt(n d)/d, and square_split(n d) =
+    // core * root^2 gives y = sign(b) (root/d) sqrt(core). Every step is a
+    // function of q, so equal values get equal (a, b, r) (the theorem behind
+    // "unique"); r = core is square-free under square_split's guarantee.
     using boost::multiprecision::denominator;
     using boost::multiprecision::numerator;
-    auto n = numerator(r_);
-    auto d = denominator(r_);
-    decltype(n) m = n * d;
-    FT scale = FT(1) / FT(d);
-    for (int p : {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47}) {
-      while (m % (p * p) == 0) {
-        m /= p * p;
-        scale *= p;
-      }
-    }
-    b_ = b_ * scale;
-    r_ = FT(m);
+    FT q = b_ * b_ * r_;
+    auto d = denominator(q);
+    auto split = square_split(decltype(d)(numerator(q) * d));
+    FT scale(split.root, d);
+    b_ = sign_of(b_) < 0 ? FT(-scale) : scale;
+    r_ = FT(split.core);
   }
 
+ public:
+  /// The same value in canonical form (the constructor's form). Arithmetic
+  /// results keep an operand's radicand, which is canonical for the value only
+  /// when that radicand is square-free: print canonical(), not the raw parts.
+  Surd canonical() const { return is_rational() ? *this : Surd(a_, b_, r_); }
+
+ private:
   /// Writes x and y as elements of one field Q(sqrt r): x.b_ sqrt(x.r_) = bx
   /// sqrt(r), y.b_ sqrt(y.r_) = by sqrt(r).
   static void common_field(const Surd& x, const Surd& y, FT& r, FT& bx, FT& by) {
