@@ -111,16 +111,27 @@ TYPED_TEST(RootSpanTest, SquareClassesOfTheBasis) {
 
 TYPED_TEST(RootSpanTest, LargeSquareFactorsStillMeetTheirClass) {
   using FT = TypeParam;
-  // 1009 is prime and beyond the trial divisors: 2 * 1009^2 stays unreduced
-  // as a radicand, and sqrt(8) must still land in its class.
+  using Int = typename RootBasis<FT>::Int;
+  // 1031 is the first prime beyond the trial divisors (square_split): a
+  // cofactor 1031^2 is a perfect square and goes, sqrt(2 * 1031^2) = 1031 sqrt 2.
+  {
+    RootBasis<FT> b;
+    auto [c, l] = b.add(q<FT>(2 * 1031 * 1031));
+    EXPECT_EQ(c, 1u);
+    EXPECT_EQ(l, q<FT>(1031));
+    EXPECT_EQ(b.radicand(1), 2);
+  }
+  // Cofactor 1031^2 * 1033 * 1039 (>= 1031^3, not a square): the square stays
+  // in the radicand, and sqrt(8 * 1033 * 1039) must still land in its class.
   RootBasis<FT> b;
-  auto [c, l] = b.add(q<FT>(2 * 1009 * 1009));
+  const Int big = Int(2) * 1031 * 1031 * 1033 * 1039;
+  auto [c, l] = b.add(FT(big));
   EXPECT_EQ(c, 1u);
   EXPECT_EQ(l, q<FT>(1));
-  EXPECT_EQ(b.radicand(1), 2 * 1009 * 1009);
-  auto [c8, l8] = b.add(q<FT>(8));  // sqrt(8) = 2 sqrt(2) = 2/1009 sqrt(2 * 1009^2)
+  EXPECT_EQ(b.radicand(1), big);
+  auto [c8, l8] = b.add(FT(Int(8) * 1033 * 1039));  // = 2/1031 sqrt(big)
   EXPECT_EQ(c8, 1u);
-  EXPECT_EQ(l8, q<FT>(2, 1009));
+  EXPECT_EQ(l8, q<FT>(2, 1031));
   EXPECT_EQ(b.size(), 2u);
 }
 
