@@ -1,6 +1,6 @@
 # dexrot_io: JSON conversions of exact values and the JSON Lines oracle
 # (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
-add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp)
+add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp io/budget.cpp)
 add_library(dexrot::io ALIAS dexrot_io)
 target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)

@@ -197,7 +197,7 @@ TEST(Draw, RobustRectangleShowsTheLongestChain) {
   EXPECT_TRUE(has(svg, "longest chain: " + std::to_string(ans["longest_chain"]["steps"].get<int>()) + " steps"));
   EXPECT_TRUE(has(svg, "triples: (0, 1, 2) -&gt; (1, 2, 3) -&gt; (2, 3, 0)"));
   EXPECT_TRUE(has(svg, "p0 = 0, p1 = 1, p2 = 1"));
-  EXPECT_TRUE(has(svg, "rotation: z = (-4, 0), turns = -1"));
+  EXPECT_TRUE(has(svg, "rotation: z = (-1, 0), turns = -1"));  // a primitive direction
   EXPECT_TRUE(has(svg, "<line class=\"chain\""));
   EXPECT_TRUE(has(svg, ">p0<") && has(svg, ">p2<"));
   EXPECT_TRUE(has(svg, "cycle certificate: none"));

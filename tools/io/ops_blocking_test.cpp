@@ -164,6 +164,18 @@ Ang add_step(const Ang& a, const V& w) {
 /// 0 < phi <= pi.
 bool is_ccw_step(const V& w) { return w.y > 0 || (w.y == 0 && w.x < 0); }
 
+/// The signed total of a gait answer after its steps 0..last (the answer
+/// prints each step's rotation, not the running total: issue 11 item 9).
+Ang total_after(const json& answer, std::size_t last) {
+  const bool ccw = answer["sense"] == "ccw";
+  Ang turned{vec(1, 0), 0};
+  for (std::size_t n = 0; n <= last; ++n) {
+    Ang rot = ang(answer["steps"][n]["rotation"]);
+    turned = add_step(turned, ccw ? rot.z : conj(rot.z));
+  }
+  return ccw ? turned : negate(turned);
+}
+
 // ------------------------------------------- containing_triangles (brief) --
 
 /// p lies in the closed triangle a, b, c (ccw).
@@ -463,7 +475,7 @@ TEST(Reach, RightIsoscelesMidpointsTieByHand) {
   EXPECT_EQ(a["event"], "tie");
   EXPECT_EQ(a["t"], query(R"({"a":"-1","b":"1","r":"2"})"));
   EXPECT_EQ(a["rotation"], json({"2", "2"}));
-  EXPECT_EQ(a["angle"], query(R"({"z":["2","2"],"turns":0})"));
+  EXPECT_EQ(a["angle"], query(R"({"z":["1","1"],"turns":0})"));  // primitive direction
   ASSERT_EQ(a["events"].size(), 2u);
   EXPECT_EQ(a["events"][0]["event"], "blocked_j");
   EXPECT_EQ(a["events"][1]["event"], "leaves");
@@ -562,7 +574,7 @@ TEST(Reach, RightIsoscelesMidpointsClockwiseMirror) {
   EXPECT_EQ(a["event"], "tie");
   EXPECT_EQ(a["t"], query(R"({"a":"1","b":"-1","r":"2"})"));
   EXPECT_EQ(a["rotation"], json({"2", "-2"}));
-  EXPECT_EQ(a["angle"], query(R"({"z":["2","-2"],"turns":-1})"));  // -2pi + 7pi/4
+  EXPECT_EQ(a["angle"], query(R"({"z":["1","-1"],"turns":-1})"));  // -2pi + 7pi/4
   ASSERT_EQ(a["events"].size(), 2u);
   EXPECT_EQ(a["events"][0]["event"], "blocked_i");
   EXPECT_EQ(a["events"][1]["contact"], "Q");
@@ -586,7 +598,7 @@ TEST(Reach, IsoscelesBlockedJIsRationalByHand) {
   EXPECT_EQ(a["event"], "blocked_j");
   EXPECT_EQ(a["t"], query(R"({"a":"1/3","b":"0","r":"0"})"));
   EXPECT_EQ(a["rotation"], json({"8", "6"}));
-  EXPECT_EQ(a["angle"], query(R"({"z":["8","6"],"turns":0})"));
+  EXPECT_EQ(a["angle"], query(R"({"z":["4","3"],"turns":0})"));
   ASSERT_EQ(a["events"].size(), 1u);
   EXPECT_EQ(a["events"][0]["event"], "blocked_j");
   EXPECT_EQ(a["towards_Q"], "ccw");
@@ -617,7 +629,7 @@ TEST(Reach, IsoscelesBlockedIClockwiseIsASurd) {
   EXPECT_EQ(a["event"], "blocked_i");
   EXPECT_EQ(a["t"], query(R"({"a":"2","b":"-1","r":"5"})"));
   EXPECT_EQ(a["rotation"], json({"10", "-5"}));
-  EXPECT_EQ(a["angle"], query(R"({"z":["10","-5"],"turns":-1})"));
+  EXPECT_EQ(a["angle"], query(R"({"z":["2","-1"],"turns":-1})"));
   V z = pt(a["rotation"]), P(r("5/2"), r("0")), Q = vec(1, 2), n2 = vec(-4, 2);
   EXPECT_EQ(cross(cmul(z, n2), Q - P), 0);
   EXPECT_TRUE(surd_is_half_tangent_of(surd(a["t"]), z));
@@ -974,9 +986,7 @@ std::size_t expect_valid_gait(const json& q, const json& a) {
     V w = ccw ? rot.z : conj(rot.z);
     EXPECT_TRUE(is_ccw_step(w)) << st["rotation"].dump();
     turned = add_step(turned, w);
-    Ang total = ang(st["total"]), expected = ccw ? turned : negate(turned);
-    EXPECT_EQ(cmp_ang(total, expected), 0) << st["total"].dump();
-    EXPECT_TRUE(same_direction(total.z, expected.z));
+    EXPECT_FALSE(st.contains("total")) << "the running total is not repeated per step";
     if (!st.contains("end_contacts")) {  // irrational blocked pose: the gait stops
       EXPECT_EQ(n + 1, steps.size());
       break;
@@ -1053,7 +1063,7 @@ TEST(Gait, AcutePythagoreanTriangleRobustByHand) {
   EXPECT_FALSE(a.contains("reason"));
   const json& s0 = a["steps"][0];
   EXPECT_EQ(s0["event"], "blocked_j");
-  EXPECT_EQ(s0["rotation"], query(R"({"z":["84","63"],"turns":0})"));
+  EXPECT_EQ(s0["rotation"], query(R"({"z":["4","3"],"turns":0})"));  // (84, 63) as a primitive vector
   EXPECT_EQ(s0["pusher"]["point"], json({"19/2", "6"}));
   EXPECT_EQ(s0["end_contacts"], query(R"([["25/8","0"],["25/8","15/2"],["1297/200","501/50"]])"));
   EXPECT_EQ(expect_valid_gait(q, a), 8u);
@@ -1066,10 +1076,43 @@ TEST(Gait, AcutePythagoreanTriangleRobustByHand) {
   EXPECT_TRUE(same_direction(pt(a["steps"][3]["rotation"]["z"]), vec(5, 12)));
   Ang request{vec(0, 2), 1};
   EXPECT_GE(cmp_ang(ang(a["total"]), request), 0);
-  EXPECT_LT(cmp_ang(ang(a["steps"][6]["total"]), request), 0);
+  EXPECT_LT(cmp_ang(total_after(a, 6), request), 0);
+  EXPECT_EQ(cmp_ang(total_after(a, a["steps"].size() - 1), ang(a["total"])), 0);
   EXPECT_EQ(a["total"]["turns"], 1);
   // after two rounds of C, B, A (2 pi) the blocked configuration repeats exactly
   EXPECT_EQ(a["steps"][6]["end_contacts"], s0["end_contacts"]);
+}
+
+// Issue 11 item 9: the answer grows linearly with the steps (it repeated the
+// running total, whose z grew with every step: quadratic), and the angles do
+// not depend on the scale of the input (z is a primitive integer vector).
+TEST(Gait, AnswerGrowsLinearlyWithTheSteps) {
+  json q = query(gait_1415);
+  q["angle"] = query(R"({"t":"1","turns":1000})");
+  q["max_steps"] = 128;
+  const std::size_t short_size = io::answer_line(q.dump()).size();
+  q["max_steps"] = 1024;
+  json a = ask(q);
+  ASSERT_EQ(code_of(a), "") << a.dump().substr(0, 300);
+  ASSERT_EQ(a["steps"].size(), 1024u);
+  EXPECT_LE(a.dump().size(), 9 * short_size);  // 8x the steps (quadratic: about 64x)
+  EXPECT_EQ(cmp_ang(total_after(a, 1023), ang(a["total"])), 0);
+  EXPECT_LE(a["total"].dump().size(), 2000u);  // the sum of 1024 angles, reduced
+}
+
+TEST(Gait, AnglesDoNotDependOnTheScale) {
+  json base = query(gait_1415), big = base;
+  base["angle"] = big["angle"] = query(R"({"t":"1","turns":3})");
+  const Rational k = r("1000000000000000000000000000000000000000000000000001/7");
+  for (auto& v : big["polygon"])
+    for (auto& c : v) c = dexrot::to_text(Rational(q(c) * k));
+  for (const char* f : {"P", "Q"})
+    for (auto& c : big[f]) c = dexrot::to_text(Rational(q(c) * k));
+  json a = ask(base), b = ask(big);
+  ASSERT_EQ(code_of(b), "") << b.dump().substr(0, 300);
+  EXPECT_EQ(b["total"], a["total"]);
+  ASSERT_EQ(b["steps"].size(), a["steps"].size());
+  for (std::size_t n = 0; n < a["steps"].size(); ++n) EXPECT_EQ(b["steps"][n]["rotation"], a["steps"][n]["rotation"]);
 }
 
 // Exact mode stops the last step part way: step 0 turns atan(3/4), step 1 the
@@ -1111,7 +1154,7 @@ TEST(Gait, ClockwiseRequest) {
   Ang request{vec(0, -2), -2};  // -4pi + 3pi/2
   EXPECT_LE(cmp_ang(ang(a["total"]), request), 0);
   std::size_t n = a["steps"].size();
-  EXPECT_GT(cmp_ang(ang(a["steps"][n - 2]["total"]), request), 0);
+  EXPECT_GT(cmp_ang(total_after(a, n - 2), request), 0);
 }
 
 // The 3-4-5 right triangle A(0,0), B(4,0), C(0,3); edges (0, 2, 1), P = (1,0),

@@ -9,8 +9,9 @@ using nlohmann::json;
 
 namespace {
 
-/// The answer repeats the running total at every step and exact angles grow
-/// by a few digits per step: 1024 steps keep an answer line to a few MB.
+/// The step limit; the answer grows linearly with the steps (each step prints
+/// its own rotation and points; only the final total is printed), and the
+/// work budget (budget.hpp) bounds steps times the size of the values.
 constexpr std::size_t max_gait_steps = 1024;
 /// The longest cyclic edge sequence a gait takes (a simple cycle of triples of a 24-gon is far shorter).
 constexpr std::size_t max_gait_edges = 4096;
@@ -104,10 +105,9 @@ json gait_op(const json& query) {
               {"partial", s.partial},
               {"equilibrium_start", s.equilibrium_start},
               {"equilibrium_end", s.equilibrium_end}};
-    if (s.partial || reaches(s.event, EventKind::blocked_j)) {
-      j["rotation"] = to_json(s.rotation);
-      j["total"] = to_json(s.total);
-    }
+    // Only the step's own rotation: the running total (s.total) is the sum of
+    // the rotations so far, and repeating it made the answer quadratic in the steps.
+    if (s.partial || reaches(s.event, EventKind::blocked_j)) j["rotation"] = to_json(s.rotation);
     if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
     if (!s.partial && s.event.kind == EventKind::tie) j["tied"] = detail::tied_names(s.event);
     if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));

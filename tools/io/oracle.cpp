@@ -1,6 +1,7 @@
 // oracle.cpp - the JSON Lines oracle (SPEC 4): registry, built-in ops, and the
 // line/stream drivers. Protocol reference: tools/io/ORACLE.md.
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/budget.hpp"
 
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
@@ -150,6 +151,7 @@ json dispatch(const json& query) {
   std::optional<Handler> handler = find_handler(name);
   if (!handler)
     throw InputError(ErrorCode::unsupported, "unknown op \"" + excerpt(name) + "\"; supported ops: " + join(op_names()));
+  check_budget(name, query);  // too_large before any work when the estimate exceeds the budget
   json out = (*handler)(query);
   if (!out.is_object()) throw std::logic_error("op \"" + name + "\" returned " + describe_type(out) + ", not an object");
   out["op"] = name;

@@ -9,6 +9,7 @@
 #include "dexrot/vec2.hpp"
 
 #include <cstdint>
+#include <type_traits>
 
 namespace dexrot {
 
@@ -49,7 +50,26 @@ int compare_arg(const Vec2<FT>& a, const Vec2<FT>& b) {
   return -sign_of(cross(a, b));  // cross(a,b) > 0: b is ahead of a
 }
 
-/// An exact angle: turns * 2 pi + arg(z), arg(z) in [0, 2 pi), z != 0.
+/// The primitive integer vector with the direction of z != 0: z times the
+/// positive rational that makes both components coprime integers (lcm of the
+/// denominators over gcd of the numerators). Only arg z matters to an angle,
+/// so angles keep their z primitive: a sum of m angles then has components of
+/// at most the sum of the factors' digits, whatever the scale of the input.
+template <class FT>
+Vec2<FT> primitive_direction(const Vec2<FT>& z) {
+  using boost::multiprecision::denominator;
+  using boost::multiprecision::numerator;
+  using Int = std::decay_t<decltype(numerator(z.x))>;
+  if (sign_of(z.x) == 0 || sign_of(z.y) == 0) return {FT(sign_of(z.x)), FT(sign_of(z.y))};
+  Int dx = denominator(z.x), dy = denominator(z.y);
+  Int l = dx / boost::multiprecision::gcd(dx, dy) * dy;
+  Int x = numerator(z.x) * (l / dx), y = numerator(z.y) * (l / dy);
+  Int g = boost::multiprecision::gcd(Int(boost::multiprecision::abs(x)), Int(boost::multiprecision::abs(y)));
+  return {FT(Int(x / g)), FT(Int(y / g))};
+}
+
+/// An exact angle: turns * 2 pi + arg(z), arg(z) in [0, 2 pi), z != 0. The
+/// operations below return z as a primitive integer vector (primitive_direction).
 template <class FT>
 struct AngleValue {
   Vec2<FT> z{FT(1), FT(0)};
@@ -59,14 +79,17 @@ struct AngleValue {
 
   /// The angle of a rational rotation given by its half-angle tangent; lies in (-pi, pi).
   static AngleValue from_half_tangent(const FT& t) {
-    return {Vec2<FT>(FT(1) - t * t, FT(2) * t), sign_of(t) < 0 ? -1 : 0};
+    return {primitive_direction(Vec2<FT>(FT(1) - t * t, FT(2) * t)), sign_of(t) < 0 ? -1 : 0};
   }
 
   /// The angle in [0, 2 pi) of direction z (z != 0).
-  static AngleValue from_direction(const Vec2<FT>& dir) { return {dir, 0}; }
+  static AngleValue from_direction(const Vec2<FT>& dir) { return {primitive_direction(dir), 0}; }
+
+  /// The same angle with z primitive.
+  AngleValue reduced() const { return {primitive_direction(z), turns}; }
 
   friend AngleValue operator+(const AngleValue& a, const AngleValue& b) {
-    Vec2<FT> z{a.z.x * b.z.x - a.z.y * b.z.y, a.z.x * b.z.y + a.z.y * b.z.x};
+    Vec2<FT> z = primitive_direction(Vec2<FT>{a.z.x * b.z.x - a.z.y * b.z.y, a.z.x * b.z.y + a.z.y * b.z.x});
     // arg(a) + arg(b) >= 2 pi exactly when the product's argument wrapped below arg(a).
     std::int64_t carry = compare_arg(z, a.z) < 0 ? 1 : 0;
     return {z, a.turns + b.turns + carry};
@@ -74,7 +97,7 @@ struct AngleValue {
 
   friend AngleValue operator-(const AngleValue& a) {
     // -(k 2pi + phi) = (-k-1) 2pi + (2pi - phi), or -k 2pi when phi = 0.
-    Vec2<FT> zc{a.z.x, -a.z.y};
+    Vec2<FT> zc = primitive_direction(Vec2<FT>{a.z.x, -a.z.y});
     bool phi_zero = sign_of(a.z.y) == 0 && sign_of(a.z.x) > 0;
     return {zc, phi_zero ? -a.turns : -a.turns - 1};
   }

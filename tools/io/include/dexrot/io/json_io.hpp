@@ -149,10 +149,11 @@ nlohmann::json to_json(const std::vector<T>& values) {
 }
 
 /// A point for messages: "(x, y)".
-/// An exact angle as {"z": [x, y], "turns": k} (k 2pi + arg z, arg in [0, 2pi)).
+/// An exact angle as {"z": [x, y], "turns": k} (k 2pi + arg z, arg in [0, 2pi)),
+/// z the primitive integer vector of its direction (one angle, one printed form).
 template <class FT>
 nlohmann::json to_json(const AngleValue<FT>& a) {
-  return {{"z", to_json(a.z)}, {"turns", a.turns}};
+  return {{"z", to_json(primitive_direction(a.z))}, {"turns", a.turns}};
 }
 
 /// too_large when the query's "polygon" has more than `limit` vertices
