@@ -7,8 +7,12 @@ target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json
 
 if(DEXROT_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
-  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp dexrot/draw.cpp)
-  target_link_libraries(dexrot PRIVATE dexrot::io dexrot::support CLI11::CLI11)
+  # The command line parse and the drawings, apart from main (fuzz/verify_args.cpp, fuzz/draw_input.cpp).
+  add_library(dexrot_cli STATIC dexrot/cli.cpp dexrot/draw.cpp)
+  target_include_directories(dexrot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
+  target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
+  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
+  target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::support)
   install(TARGETS dexrot)
 endif()
 
