@@ -30,6 +30,13 @@ if(DEXROT_BUILD_TESTS)
   add_executable(ops_blocking_test io/ops_blocking_test.cpp)
   target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
   gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
+  # Issue 11's reproducers and the worst known query of each op with their
+  # bounds (ctest -L adversarial, tools/adversarial.sh).
+  if(TARGET dexrot_cli)
+    add_executable(adversarial_test io/adversarial_test.cpp)
+    target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io GTest::gtest_main)
+    gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
+  endif()
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
   add_test(NAME verify_smoke
@@ -113,4 +120,6 @@ if(DEXROT_BUILD_TESTS)
                check --write-corpus /proc/dexrot_no_such_dir --report ""
              fi
              exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_unusable_dirs)
+  set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
+                       PROPERTIES LABELS adversarial)
 endif()
