@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dexrot {
 
@@ -99,20 +100,64 @@ struct SquareSplit {
   Int core, root;
 };
 
+/// The primes below square_split_bound, ascending.
+inline const std::vector<unsigned>& small_primes() {
+  static const std::vector<unsigned> primes = [] {
+    std::vector<unsigned> out;
+    for (unsigned p = 2; p < square_split_bound; ++p) {
+      bool prime = true;
+      for (unsigned d : out) {
+        if (d * d > p) break;
+        if (p % d == 0) {
+          prime = false;
+          break;
+        }
+      }
+      if (prime) out.push_back(p);
+    }
+    return out;
+  }();
+  return primes;
+}
+
+/// The small primes in groups whose product fits in 64 bits: m mod the
+/// product (one pass over m's limbs) tells which primes of the group divide m.
+struct PrimeGroup {
+  std::uint64_t product = 1;
+  std::vector<unsigned> primes;
+};
+inline const std::vector<PrimeGroup>& small_prime_groups() {
+  static const std::vector<PrimeGroup> groups = [] {
+    std::vector<PrimeGroup> out(1);
+    for (unsigned p : small_primes()) {
+      if (out.back().product > UINT64_MAX / p) out.emplace_back();
+      out.back().product *= p;
+      out.back().primes.push_back(p);
+    }
+    return out;
+  }();
+  return groups;
+}
+
 template <class Int>
 SquareSplit<Int> square_split(Int m) {
   SquareSplit<Int> out{Int(1), Int(1)};
-  for (unsigned p = 2; p < square_split_bound; p += (p == 2 ? 1 : 2)) {  // 2 and the odd numbers: a composite
-    if (Int(p) * p > m) break;                                          // never divides (its primes are gone)
-    bool odd = false;
-    while (m % p == 0) {
-      m /= p;
-      if (odd) out.root *= p;
-      odd = !odd;
+  for (const PrimeGroup& group : small_prime_groups()) {
+    // m mod the group's product: a small prime divides m iff it divides this
+    // remainder (a surd is made often: one pass over m per group, not per prime).
+    const std::uint64_t rest = boost::multiprecision::integer_modulus(m, group.product);
+    for (unsigned p : group.primes) {
+      if (rest % p != 0) continue;
+      bool odd = false;
+      while (boost::multiprecision::integer_modulus(m, p) == 0) {
+        m /= p;
+        if (odd) out.root *= p;
+        odd = !odd;
+      }
+      if (odd) out.core *= p;
     }
-    if (odd) out.core *= p;
   }
-  Int s = boost::multiprecision::sqrt(m);  // m is now 1, a prime below 1024^2, or made of primes above 1021
+  Int s = boost::multiprecision::sqrt(m);  // m is now 1 or made of primes above 1021
   if (s * s == m)
     out.root *= s;
   else

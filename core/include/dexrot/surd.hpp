@@ -168,12 +168,6 @@ class Surd {
       r_ = 0;
       return;
     }
-    if (auto root = exact_sqrt(r_)) {
-      a_ = a_ + b_ * *root;
-      b_ = 0;
-      r_ = 0;
-      return;
-    }
     // The canonical form: y = b sqrt(r) is determined by the value (x = a + y
     // with a, y^2 rational, y irrational), so q = y^2 = b^2 r is too. With
     // q = n/d in lowest terms, sqrt(q) = sqrt(n d)/d, and square_split(n d) =
@@ -186,7 +180,14 @@ class Surd {
     auto d = denominator(q);
     auto split = square_split(decltype(d)(numerator(q) * d));
     FT scale(split.root, d);
-    b_ = sign_of(b_) < 0 ? FT(-scale) : scale;
+    if (sign_of(b_) < 0) scale = -scale;
+    if (split.core == 1) {  // r is a rational square: y = scale is rational
+      a_ = a_ + scale;
+      b_ = 0;
+      r_ = 0;
+      return;
+    }
+    b_ = scale;
     r_ = FT(split.core);
   }
 
