@@ -16,7 +16,14 @@ set(DEXROT_FUZZ_HARNESSES
     claims_robust     # T.step_map, T.corrected, T.theorem converses, T.gait_agrees, L5.chain towards_next
     backend_diff      # mpq_rational against cpp_rational, every op
     float_diff        # exact against plain double (float_model.hpp)
+    draw_input        # dexrot draw's input file (tools/dexrot/draw.hpp)
+    verify_args       # dexrot's command line, verify's options (tools/dexrot/cli.hpp)
 )
+# Harnesses of the command line tool: they link its parse and drawings too.
+set(DEXROT_FUZZ_CLI_HARNESSES draw_input verify_args)
+if(NOT TARGET dexrot_cli)  # DEXROT_BUILD_TOOLS=OFF
+  list(REMOVE_ITEM DEXROT_FUZZ_HARNESSES ${DEXROT_FUZZ_CLI_HARNESSES})
+endif()
 
 if(NOT TARGET dexrot::support)
   return()  # neither tools, tests nor fuzzing: nothing here is built
@@ -35,8 +42,10 @@ if(DEXROT_FUZZ)
     # Coverage for the engine in the libraries the harnesses drive (OSS-Fuzz
     # puts -fsanitize=fuzzer-no-link into CXXFLAGS itself). The harnesses and
     # libraries get the sanitizers from CMAKE_CXX_FLAGS (preset `fuzz`).
-    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support)
-      target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support dexrot_cli)
+      if(TARGET ${lib})
+        target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+      endif()
     endforeach()
   else()
     separate_arguments(engine UNIX_COMMAND "${DEXROT_FUZZ_ENGINE}")
@@ -45,6 +54,9 @@ if(DEXROT_FUZZ)
   foreach(h IN LISTS DEXROT_FUZZ_HARNESSES)
     add_executable(fuzz_${h} ${h}.cpp)
     target_link_libraries(fuzz_${h} PRIVATE dexrot_fuzz_support ${engine})
+    if(h IN_LIST DEXROT_FUZZ_CLI_HARNESSES)
+      target_link_libraries(fuzz_${h} PRIVATE dexrot_cli)
+    endif()
     add_dependencies(dexrot_fuzzers fuzz_${h})
   endforeach()
   add_executable(fuzz_seed_queries seed_queries.cpp)
@@ -65,6 +77,9 @@ add_library(dexrot_fuzz_replay_main STATIC replay_main.cpp)
 foreach(h IN LISTS DEXROT_FUZZ_HARNESSES)
   add_executable(fuzz_${h} ${h}.cpp)
   target_link_libraries(fuzz_${h} PRIVATE dexrot_fuzz_support dexrot_fuzz_replay_main)
+  if(h IN_LIST DEXROT_FUZZ_CLI_HARNESSES)
+    target_link_libraries(fuzz_${h} PRIVATE dexrot_cli)
+  endif()
   add_test(NAME fuzz_replay.${h} COMMAND fuzz_${h} ${PROJECT_SOURCE_DIR}/corpus/fuzz/${h})
   set_tests_properties(fuzz_replay.${h} PROPERTIES TIMEOUT 300 LABELS fuzz)
 endforeach()

@@ -11,8 +11,15 @@
 //    field of its op or with a field of the wrong type (rationals must be
 //    canonical "p/q" text);
 //  - a query object whose "id" (or string "op") is not echoed.
+//  - a line over 1 MiB (its '\r' counted, issue 11 item 1) not answered
+//    too_large, or a line within 1 MiB answered as if it were over.
+// The 1 MiB boundary within max_len: the first two occurrences of the token
+// "\0MiB" followed by a byte d expand into spaces up to 1 MiB - 4 + (d mod 9)
+// bytes of the current line, so the bytes after the token sit at and around
+// the boundary ("\0MiB\x04\r\n" ends a line of exactly 1 MiB + "\r\n").
 // Crashes, hangs (-timeout), leaks and sanitizer reports are found by the
-// engine. Dictionary: oracle_lines.dict (ops, fields, values, JSON tokens).
+// engine. Dictionary: oracle_lines.dict (ops, fields, values, JSON tokens,
+// the boundary token and '\r' placements).
 #include "harness.hpp"
 
 #include "dexrot/io/oracle.hpp"
@@ -78,9 +85,20 @@ void check_answer(std::string_view line, std::string_view answer_text) {
                        "\ninput line: " + q);
   std::string problem = dexrot::fuzz::answer_problem(answer);
   if (!problem.empty()) fail(kHarness, problem + "\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
+  const bool over = line.size() > dexrot::io::max_line_bytes;
+  const bool said_over = dexrot::io::error_code_of(answer) == "too_large" && answer["error"]["message"].is_string() &&
+                         answer["error"]["message"].get<std::string>().rfind("the line has more than", 0) == 0;
+  if (over != said_over)
+    fail(kHarness, "a line of " + std::to_string(line.size()) + " bytes (without its line end) got " +
+                       (said_over ? "" : "no ") + "line-length too_large\nanswer: " + std::string(answer_text).substr(0, 512) +
+                       "\ninput line: " + q);
   // A line that parses as an object (within the size and depth limits) is a
   // query: its id and string op come back.
   if (line.size() > dexrot::io::max_line_bytes) return;
+  // Malformed JSON has no id to echo; not lexing it again halves the cost of the 1 MiB lines.
+  if (dexrot::io::error_code_of(answer) == "parse" &&
+      answer["error"]["message"].get<std::string>().rfind("malformed JSON", 0) == 0)
+    return;
   json query = json::parse(line.begin(), line.end(), nullptr, false);
   if (query.is_discarded() || !query.is_object() || depth_of(query) > dexrot::io::max_json_depth) return;
   if (query.contains("id") && (!answer.contains("id") || dexrot::io::raw_member_text(answer_text, "id") !=
@@ -90,11 +108,31 @@ void check_answer(std::string_view line, std::string_view answer_text) {
     fail(kHarness, "the query's op is not echoed\nanswer: " + std::string(answer_text) + "\ninput line: " + q);
 }
 
+/// `raw` with the first two boundary tokens expanded (see the top of the file).
+std::string expand_boundary_tokens(std::string_view raw) {
+  static constexpr std::string_view token("\0MiB", 4);
+  std::string out;
+  std::size_t from = 0;
+  for (int expanded = 0; expanded < 2; ++expanded) {
+    std::size_t at = raw.find(token, from);
+    if (at == std::string_view::npos || at + token.size() >= raw.size()) break;
+    out.append(raw.substr(from, at - from));
+    const std::size_t line_start = out.rfind('\n') == std::string::npos ? 0 : out.rfind('\n') + 1;
+    const std::size_t want = dexrot::io::max_line_bytes - 4 + static_cast<unsigned char>(raw[at + token.size()]) % 9;
+    const std::size_t have = out.size() - line_start;
+    if (want > have) out.append(want - have, ' ');
+    from = at + token.size() + 1;
+  }
+  out.append(raw.substr(from));
+  return out;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::string_view text(reinterpret_cast<const char*>(data), size);
-  std::istringstream in{std::string(text)};
+  const std::string expanded = expand_boundary_tokens(std::string_view(reinterpret_cast<const char*>(data), size));
+  std::string_view text(expanded);
+  std::istringstream in{expanded};
   std::ostringstream out;
   dexrot::io::run_oracle(in, out);
   const std::string answers = out.str();

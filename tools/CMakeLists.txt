@@ -33,7 +33,7 @@ if(DEXROT_BUILD_TESTS)
   # Issue 11's reproducers and the worst known query of each op with their
   # bounds (ctest -L adversarial, tools/adversarial.sh).
   if(TARGET dexrot_cli)
-    add_executable(adversarial_test io/adversarial_test.cpp)
+    add_executable(adversarial_test dexrot/adversarial_test.cpp)
     target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io GTest::gtest_main)
     gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
   endif()

@@ -25,6 +25,7 @@ check tools/io/ops_blocking.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the cla
 check tools/io/ops_gait.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
 check tools/io/ops_robust.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
 check tools/io/ops_containing.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
+check tools/io/budget.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
 check properties/support "\"(draw|verify)\\.hpp|CLI/" "the CLI"
 # No floating point in the exact core (SPEC 1).
 fp=$(grep -rnwE "float|double|long double" core/include --include=*.hpp | grep -vE "^[^:]+:[0-9]+:\s*//" | grep -vE "//.*\b(float|double)\b" || true)
