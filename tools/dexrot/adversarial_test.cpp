@@ -249,6 +249,18 @@ TEST(Adversarial, WorstRobustWithinTheBudget) {
                         "robust 24-gon, 100 chars, 4096 rounds");
 }
 
+// Many rounds on few nodes: a near-square rectangle's lap is a translation by
+// 2, so its chains die only after 2,000 rounds (the per-round term of the
+// estimate; without it 4096 rounds were estimated at 7 ms and took 0.28 s).
+TEST(Adversarial, RobustManyRoundsWithinTheBudget) {
+  json a = expect_bounded(json::parse(R"({"op":"robust","polygon":[[0,0],[1001,0],[1001,1000],[0,1000]],"max_rounds":4096})"),
+                          2.0, 1u << 20, "robust 1001 x 1000 rectangle, 4096 rounds");
+  EXPECT_EQ(a["verdict"], "not_robust") << a.dump().substr(0, 300);
+  EXPECT_EQ(a["empty_round"], 2001);
+  EXPECT_GE(io::work_estimate("robust", json::parse(R"({"polygon":[[0,0],[1001,0],[1001,1000],[0,1000]],"max_rounds":4096})")),
+            250000u);
+}
+
 TEST(Adversarial, WorstGaitWithinTheBudget) {
   json a = expect_bounded(big_gait(0, 1024), 10.0, 4u << 20, "gait 13-14-15, 1024 steps");
   EXPECT_EQ(code(a), "") << a.dump().substr(0, 300);
