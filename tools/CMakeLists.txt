@@ -1,14 +1,18 @@
 # dexrot_io: JSON conversions of exact values and the JSON Lines oracle
 # (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
-add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp)
+add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp io/budget.cpp)
 add_library(dexrot::io ALIAS dexrot_io)
 target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
 
 if(DEXROT_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
-  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp dexrot/draw.cpp)
-  target_link_libraries(dexrot PRIVATE dexrot::io dexrot::support CLI11::CLI11)
+  # The command line parse and the drawings, apart from main (fuzz/verify_args.cpp, fuzz/draw_input.cpp).
+  add_library(dexrot_cli STATIC dexrot/cli.cpp dexrot/draw.cpp)
+  target_include_directories(dexrot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
+  target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
+  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
+  target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::support)
   install(TARGETS dexrot)
 endif()
 
@@ -26,6 +30,13 @@ if(DEXROT_BUILD_TESTS)
   add_executable(ops_blocking_test io/ops_blocking_test.cpp)
   target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
   gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
+  # Issue 11's reproducers and the worst known query of each op with their
+  # bounds (ctest -L adversarial, tools/adversarial.sh).
+  if(TARGET dexrot_cli)
+    add_executable(adversarial_test dexrot/adversarial_test.cpp)
+    target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io GTest::gtest_main)
+    gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
+  endif()
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
   add_test(NAME verify_smoke
@@ -109,4 +120,6 @@ if(DEXROT_BUILD_TESTS)
                check --write-corpus /proc/dexrot_no_such_dir --report ""
              fi
              exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_unusable_dirs)
+  set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
+                       PROPERTIES LABELS adversarial)
 endif()

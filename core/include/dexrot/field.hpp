@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dexrot {
 
@@ -80,6 +81,89 @@ class InputError : public std::runtime_error {
  private:
   ErrorCode code_;
 };
+
+/// The trial divisors of square_split: every prime below this bound.
+inline constexpr unsigned square_split_bound = 1024;
+
+/// m = core * root^2 for an integer m > 0 (either backend's integer type),
+/// computed without factoring m: every prime p < square_split_bound is
+/// divided out (its exponent's parity goes to core, half of it to root); the
+/// cofactor L left (all its primes are above 1021) goes to root when it is a
+/// perfect square (exact integer square root), else to core.
+///
+/// Guarantee: core is square-free whenever L is 1, a perfect square, or below
+/// 1031^3 (then L is a prime, a product of two distinct primes or a prime
+/// square). Otherwise core may keep the square of a prime above 1021 (only a
+/// factorisation would find it). split is a function of m alone.
+template <class Int>
+struct SquareSplit {
+  Int core, root;
+};
+
+/// The primes below square_split_bound, ascending.
+inline const std::vector<unsigned>& small_primes() {
+  static const std::vector<unsigned> primes = [] {
+    std::vector<unsigned> out;
+    for (unsigned p = 2; p < square_split_bound; ++p) {
+      bool prime = true;
+      for (unsigned d : out) {
+        if (d * d > p) break;
+        if (p % d == 0) {
+          prime = false;
+          break;
+        }
+      }
+      if (prime) out.push_back(p);
+    }
+    return out;
+  }();
+  return primes;
+}
+
+/// The small primes in groups whose product fits in 64 bits: m mod the
+/// product (one pass over m's limbs) tells which primes of the group divide m.
+struct PrimeGroup {
+  std::uint64_t product = 1;
+  std::vector<unsigned> primes;
+};
+inline const std::vector<PrimeGroup>& small_prime_groups() {
+  static const std::vector<PrimeGroup> groups = [] {
+    std::vector<PrimeGroup> out(1);
+    for (unsigned p : small_primes()) {
+      if (out.back().product > UINT64_MAX / p) out.emplace_back();
+      out.back().product *= p;
+      out.back().primes.push_back(p);
+    }
+    return out;
+  }();
+  return groups;
+}
+
+template <class Int>
+SquareSplit<Int> square_split(Int m) {
+  SquareSplit<Int> out{Int(1), Int(1)};
+  for (const PrimeGroup& group : small_prime_groups()) {
+    // m mod the group's product: a small prime divides m iff it divides this
+    // remainder (a surd is made often: one pass over m per group, not per prime).
+    const std::uint64_t rest = boost::multiprecision::integer_modulus(m, group.product);
+    for (unsigned p : group.primes) {
+      if (rest % p != 0) continue;
+      bool odd = false;
+      while (boost::multiprecision::integer_modulus(m, p) == 0) {
+        m /= p;
+        if (odd) out.root *= p;
+        odd = !odd;
+      }
+      if (odd) out.core *= p;
+    }
+  }
+  Int s = boost::multiprecision::sqrt(m);  // m is now 1 or made of primes above 1021
+  if (s * s == m)
+    out.root *= s;
+  else
+    out.core *= m;
+  return out;
+}
 
 /// Lowest-terms text "p/q" (or "p" when q = 1) of a rational of either backend.
 template <class FT>
