@@ -3,7 +3,7 @@
 # robust-rotation decision (root spans, interval sets, step maps, SPEC 2d).
 include(GoogleTest)
 
-foreach(name events_test regions_test survival_test)
+foreach(name events_test regions_test survival_test friction_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)
