@@ -217,6 +217,25 @@ std::string answer_problem(const json& a) {
       c.expect(a["rank"].get<std::int64_t>() <= 3, "rank above 3");
       c.expect(a.contains("unresisted") == !a["force_closure"].get<bool>(), "unresisted iff not force closure");
     }
+    c.opt("cone_wrenches", [](const json& v) {
+      if (!v.is_array()) return false;
+      for (const auto& w : v)
+        if (!is_wrenches(w) || w.empty() || w.size() > 2) return false;
+      return true;
+    }, "a list of 1 or 2 wrenches per contact");
+  } else if (op == "critical_friction") {
+    c.need("kind", [](const json& v) { return v == "none" || v == "rational" || v == "algebraic"; }, "none/rational/algebraic");
+    c.need("candidates", is_count, "a count");
+    c.need("upper", is_rational_field, "a rational");
+    if (c.problem.empty() && a["kind"] != "none") {
+      c.need("force_closure_at_mu_star", is_bool, "a boolean");
+      if (a["kind"] == "rational") c.need("mu_star", is_rational_field, "a rational");
+      else {
+        c.need("polynomial", [](const json& v) { return v.is_array() && v.size() >= 2 && v.size() <= 4 && is_rationals(v, v.size()); },
+               "2 to 4 integer coefficients");
+        c.need("interval", is_rational_pair, "two rationals");
+      }
+    }
   } else if (op == "regions") {
     c.need("exists", is_bool, "a boolean");
     if (c.problem.empty() && a["exists"].get<bool>()) {

@@ -1,6 +1,6 @@
 # dexrot_io: JSON conversions of exact values and the JSON Lines oracle
 # (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
-add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp)
+add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp io/ops_friction.cpp)
 add_library(dexrot::io ALIAS dexrot_io)
 target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
@@ -26,6 +26,10 @@ if(DEXROT_BUILD_TESTS)
   add_executable(ops_blocking_test io/ops_blocking_test.cpp)
   target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
   gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
+  # frictional force_closure and critical_friction through the oracle.
+  add_executable(ops_friction_test io/ops_friction_test.cpp)
+  target_link_libraries(ops_friction_test PRIVATE dexrot::io GTest::gtest_main)
+  gtest_discover_tests(ops_friction_test DISCOVERY_TIMEOUT 60)
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
   add_test(NAME verify_smoke

@@ -253,6 +253,20 @@ TEST(Draw, ForceClosureDrawsContacts) {
   std::string svg = draw_svg(q);
   EXPECT_TRUE(well_formed(svg));
   EXPECT_TRUE(has(svg, "force closure: no"));
+  EXPECT_FALSE(has(svg, "conearrow\""));
+}
+
+// With friction the contacts' cones are drawn and the verdict is the frictional one.
+TEST(Draw, ForceClosureDrawsFrictionCones) {
+  json q = {{"op", "force_closure"}, {"polygon", {{0, 0}, {2, 0}, {2, 2}, {0, 2}}},
+            {"contacts", {{{"edge", 3}, {"point", {0, "1/2"}}, {"mu", "1"}}, {{"edge", 1}, {"point", {2, "3/2"}}, {"mu", "1"}}}}};
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "force closure: yes"));
+  EXPECT_TRUE(has(svg, "mu = 1"));
+  EXPECT_TRUE(has(svg, "class=\"conearrow\""));
+  q["contacts"][0]["mu"] = "1/2";
+  EXPECT_TRUE(has(draw_svg(q), "force closure: no"));
 }
 
 TEST(Draw, EveryCorpusEntry) {

@@ -7,6 +7,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 #include "dexrot/io/ops_containing.hpp"
+#include "dexrot/io/ops_friction.hpp"
 #include "dexrot/io/ops_robust.hpp"
 #include "dexrot/tracking.hpp"
 
@@ -94,7 +95,9 @@ struct Registry {
   Registry() {
     ops["motion"] = on_backends(motion_op<Rational>, motion_op<CppRational>);
     ops["track"] = on_backends(track_op<Rational>, track_op<CppRational>);
-    ops["force_closure"] = on_backends(force_closure_op<Rational>, force_closure_op<CppRational>);
+    ops["force_closure"] =
+        force_closure_with_friction(on_backends(force_closure_op<Rational>, force_closure_op<CppRational>));
+    ops["critical_friction"] = critical_friction_handler();
     ops["ops"] = ops_op;
     ops["containing_triangles"] = containing_triangles_handler();
     ops["regions"] = regions_handler();

@@ -1,0 +1,42 @@
+// ops_friction.hpp - the oracle's Coulomb contacts (SPEC 2e): the optional
+// per-contact "mu" of `force_closure` and the op `critical_friction`.
+//
+// force_closure: a contact may carry "mu" (a rational >= 0; default 0). When no
+//   contact has a positive mu the answer is today's frictionless one, byte for
+//   byte. Otherwise the out fields are computed on the cone-edge wrenches:
+//   wrenches (each contact's normal wrench, as today), cone_wrenches (per
+//   contact its edge wrenches: [w(n + mu n_perp), w(n - mu n_perp)], or [w(n)]
+//   when its mu is 0), rank, force_closure and unresisted (when not force
+//   closure) of all the edge wrenches.
+// critical_friction: in contacts (at most max_friction_contacts, no "mu": they
+//   share the one mu searched for), polygon (for edge contacts), optional width
+//   (a positive rational: the isolating interval is refined to at most that).
+//   out: kind ("none" | "rational" | "algebraic"), and unless none:
+//   mu_star (rational), or polynomial (integer coefficients, constant term
+//   first) and interval [lo, hi] (exactly one root of the polynomial in the
+//   open interval, and it is mu*); force_closure_at_mu_star; candidates (the
+//   distinct positive roots of the determinant polynomials below upper);
+//   upper (a rational above every candidate).
+// Errors: parse (a mu that is not a rational, or negative; a mu in
+//   critical_friction's contacts; a bad width), degenerate (a zero push, with
+//   or without mu: its cone is undefined), too_large, and those of the contacts.
+// Definitions: core/include/dexrot/friction.hpp.
+#pragma once
+
+#include "dexrot/io/oracle.hpp"
+
+#include <cstddef>
+
+namespace dexrot::io {
+
+/// critical_friction examines every triple of 2k edge wrenches.
+inline constexpr std::size_t max_friction_contacts = 8;
+
+/// The force_closure handler: `frictionless` when no contact has a positive
+/// mu (mu fields validated first), the frictional test otherwise.
+Handler force_closure_with_friction(Handler frictionless);
+
+/// The handler of `critical_friction` (both backends).
+Handler critical_friction_handler();
+
+}  // namespace dexrot::io
