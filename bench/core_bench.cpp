@@ -1,6 +1,7 @@
 // core_bench - what exactness costs: the exact core on both backends against
 // a plain double foil of the same Lemma 1 computation, and the oracle's
 // per-query cost.
+#include "dexrot/friction.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/tracking.hpp"
@@ -50,6 +51,50 @@ void BM_pose_at_double(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_pose_at_double)->Name("pose_at/double_foil");
+
+// Force closure per call on the square's four-finger grip (ORACLE.md): the
+// frictionless test (4 wrenches) beside the frictional one (mu = 1/2 on every
+// contact: 8 cone-edge wrenches), and the critical coefficient of the square's
+// offset two-finger grip (mu* = 1/2) and of a triangle's three-finger grip.
+template <class FT>
+std::vector<PointContact<FT>> square_grip() {
+  auto c = [](int x2, int y2, int dx, int dy) {
+    return PointContact<FT>{Point2<FT>(FT(x2) / FT(2), FT(y2) / FT(2)), Vec2<FT>{FT(dx), FT(dy)}};
+  };
+  return {c(0, 1, 2, 0), c(4, 3, -2, 0), c(1, 0, 0, 2), c(3, 4, 0, -2)};
+}
+
+template <class FT>
+void BM_force_closure_frictionless(benchmark::State& state) {
+  auto c = square_grip<FT>();
+  for (auto _ : state) benchmark::DoNotOptimize(is_force_closure(c));
+}
+BENCHMARK(BM_force_closure_frictionless<Rational>)->Name("force_closure/frictionless/mpq_rational");
+
+template <class FT>
+void BM_force_closure_frictional(benchmark::State& state) {
+  auto c = square_grip<FT>();
+  std::vector<FT> mu(c.size(), FT(1) / FT(2));
+  for (auto _ : state) benchmark::DoNotOptimize(is_force_closure(c, mu));
+}
+BENCHMARK(BM_force_closure_frictional<Rational>)->Name("force_closure/frictional_mu_1_2/mpq_rational");
+
+template <class FT>
+void BM_critical_friction_pair(benchmark::State& state) {
+  auto c = square_grip<FT>();
+  c.resize(2);
+  for (auto _ : state) benchmark::DoNotOptimize(critical_friction(c));
+}
+BENCHMARK(BM_critical_friction_pair<Rational>)->Name("critical_friction/square_pair/mpq_rational");
+
+template <class FT>
+void BM_critical_friction_triangle(benchmark::State& state) {
+  std::vector<PointContact<FT>> c{{Point2<FT>(FT(1), FT(0)), Vec2<FT>{FT(0), FT(4)}},
+                                  {Point2<FT>(FT(3), FT(1)), Vec2<FT>{FT(-3), FT(-3)}},
+                                  {Point2<FT>(FT(1) / FT(3), FT(1)), Vec2<FT>{FT(3), FT(-1)}}};
+  for (auto _ : state) benchmark::DoNotOptimize(critical_friction(c));
+}
+BENCHMARK(BM_critical_friction_triangle<Rational>)->Name("critical_friction/triangle_three/mpq_rational");
 
 void BM_oracle_track(benchmark::State& state) {
   const std::string line =

@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
       R"({"op":"motion","id":5,"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":0.2})",
       R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":[1,1],"Q":[1,0],"t":"1/5","backend":"cpp"})",
       R"({"op":"force_closure","contacts":[{"point":[0,0],"push":[1,0]},{"point":[1,0],"push":[-1,0]},{"point":[0,0],"push":[0,1]}]})",
+      R"({"op":"force_closure","polygon":[[0,0],[2,0],[2,2],[0,2]],"contacts":[{"edge":3,"point":[0,"1/2"],"mu":"1/2"},{"edge":1,"point":[2,"3/2"],"mu":"0.6"}]})",
+      R"({"op":"force_closure","contacts":[{"point":[0,0],"push":[0,0],"mu":"1"}]})",
+      R"({"op":"force_closure","contacts":[{"point":[0,0],"push":[1,0],"mu":"-1/2"}]})",
+      R"({"op":"critical_friction","polygon":[[0,0],[4,0],[1,3]],"contacts":[{"edge":0,"point":[1,0]},{"edge":1,"point":[3,1]},{"edge":2,"point":["1/3",1]}],"width":"1/1000"})",
       "not json\n\n{\"op\":\"ops\",\"id\":[2]}\r\n",
       R"({"op":"nope","id":{"a":null}})",
   };

@@ -17,7 +17,7 @@ const char* expectation_name(Expectation e) {
 const std::vector<Claim>& all_claims() {
   static const std::vector<Claim> claims = [] {
     std::vector<Claim> all;
-    for (auto group : {lemma_claims, blocking_claims, robust_claims, polygon_claims, gait_claims})
+    for (auto group : {lemma_claims, blocking_claims, robust_claims, polygon_claims, gait_claims, friction_claims})
       for (auto& c : group()) all.push_back(std::move(c));
     return all;
   }();
@@ -102,6 +102,9 @@ const std::vector<Headline>& headlines() {
        "'to bound the finger motions, we use a four finger hand', on the gait's own safe starts"},
       {"A.four_finger_gait [failure_explained]",
        "the robust mode requires the conditions of lemmas 3 and 5 at every step; every failure is a step outside them"},
+      {"F.two_finger [nguyen]", "Nguyen's criterion as stated, each finger with its own mu"},
+      {"F.monotone [critical_switch]", "the only reading: monotone in mu, switching at the exact mu*"},
+      {"F.frictionless_limit [mu_zero]", "the only reading (SPEC 2e: mu = 0 is today's contact)"},
   };
   return h;
 }

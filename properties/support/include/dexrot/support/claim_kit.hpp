@@ -68,5 +68,6 @@ std::vector<Claim> blocking_claims();
 std::vector<Claim> robust_claims();  // claims_robust.cpp: the theorem decided exactly
 std::vector<Claim> polygon_claims();
 std::vector<Claim> gait_claims();
+std::vector<Claim> friction_claims();  // claims_friction.cpp: Coulomb contacts (SPEC 2e)
 
 }  // namespace dexrot::support
