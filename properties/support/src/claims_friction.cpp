@@ -230,6 +230,14 @@ Outcome check_grip_with_friction(const json& q) {
   std::string bin = mu_bin(r);
   o.tags.push_back(bin);
   if (r.kind == Kind::algebraic) o.tags.push_back("mu* algebraic");
+  // Do the three normal forces alone positively span the plane (the
+  // forces-only reading of section 1.1)? Then a pure moment is all friction must add.
+  const int s1 = sign_of(cross(c[0].push, c[1].push)), s2 = sign_of(cross(c[1].push, c[2].push)),
+            s3 = sign_of(cross(c[2].push, c[0].push));
+  const bool span = s1 != 0 && s1 == s2 && s2 == s3;
+  if (bin != "mu* none")
+    o.tags.push_back(std::string(span ? "normals span the plane" : "normals do not span") +
+                     (bin == "mu* = 0" ? ", mu* = 0" : ", mu* > 0"));
   if (bin != "mu* none")
     o.tags.push_back(std::string(poly.size() == 3 ? "triangle" : "polygon") + (bin == "mu* = 0" ? ", mu* = 0" : ", mu* > 0"));
   mark_degeneracies(o, contact_degeneracies(poly, {g.P(), g.Q()}));
