@@ -132,6 +132,43 @@ TYPED_TEST(Friction, ThreeFingersOnTheSquare) {
   expect_switch(c, r);
 }
 
+/// The triangle (0,0), (4,0), (1,3) with contacts (2, 0), (7/2, 1/2), (1/3, 1)
+/// on e_0, e_1, e_2: its mu* is irrational. At every root of every determinant
+/// polynomial (irrational ones decided from signs alone) force closure is
+/// what monotonicity says: true above mu*, false below, as at mu* itself.
+TYPED_TEST(Friction, AlgebraicCriticalCoefficientAndTheSignTestAtRoots) {
+  using FT = TypeParam;
+  std::vector<PointContact<FT>> c{{Point2<FT>{FT(2), FT(0)}, Vec2<FT>{FT(0), FT(4)}},
+                                  {Point2<FT>{q<FT>(7, 2), q<FT>(1, 2)}, Vec2<FT>{FT(-3), FT(-3)}},
+                                  {Point2<FT>{q<FT>(1, 3), FT(1)}, Vec2<FT>{FT(3), FT(-1)}}};
+  auto r = critical_friction(c);
+  ASSERT_EQ(r.kind, CriticalFriction<FT>::Kind::algebraic);
+  expect_switch(c, r);
+  EXPECT_FALSE(force_closure_at_root(c, r.mu_star));
+  auto w = linear_wrenches(c);
+  std::vector<RealRoot<FT>> roots;
+  for (std::size_t a = 0; a < w.size(); ++a)
+    for (std::size_t b = a + 1; b < w.size(); ++b)
+      for (std::size_t d = b + 1; d < w.size(); ++d) {
+        Poly<FT> p = det_polynomial(w[a], w[b], w[d]);
+        while (!p.empty() && sign_of(p[0]) == 0) p.erase(p.begin());
+        if (degree(p) >= 1) isolate_roots(square_free(p), FT(0), r.upper, roots);
+      }
+  int irrational = 0, above = 0, below = 0;
+  for (auto& root : roots) {
+    RealRoot<FT> star = r.mu_star;
+    int cmp = compare(root, star);
+    bool fc = force_closure_at_root(c, root);
+    EXPECT_EQ(fc, cmp > 0 || (cmp == 0 && r.force_closure_at_mu_star));
+    irrational += !root.exact;
+    above += cmp > 0;
+    below += cmp < 0;
+  }
+  EXPECT_GT(irrational, 2);
+  EXPECT_GT(above, 0);
+  EXPECT_GT(below, 0);
+}
+
 // ---------------------------------------------------------------- polynomials
 
 TYPED_TEST(Friction, PolynomialGcdSturmAndRationalRoots) {

@@ -136,6 +136,17 @@ std::string disagreement(const std::vector<PointContact<Q>>& c, const CriticalFr
   return "force closure at mu = " + to_json(mu).get<std::string>() + " is " + (fc ? "true" : "false");
 }
 
+/// Force closure at a rational shared mu from the determinant signs alone
+/// (positively_spans_by_signs, what decides an algebraic mu*).
+bool signs_only(const std::vector<PointContact<Q>>& c, const Q& mu) {
+  std::vector<Wrench<Q>> w;
+  for (const auto& x : linear_wrenches(c))
+    w.push_back({x[0][0] + mu * x[1][0], x[0][1] + mu * x[1][1], x[0][2] + mu * x[1][2]});
+  return positively_spans_by_signs(w.size(), [&](std::size_t a, std::size_t b, std::size_t d) {
+    return sign_of(det3(w[a], w[b], w[d]));
+  });
+}
+
 /// Rationals on both sides of mu* and beyond: 0, the refined interval ends, mu* +- 1/1000, upper, 2 upper.
 std::vector<Q> probes(const CriticalFriction<Q>& r) {
   std::vector<Q> out{Q(0), r.upper, Q(2) * r.upper, Q(1) / Q(7), Q(1), Q(3)};
@@ -192,7 +203,7 @@ Outcome check_monotone(const json& q) {
     if (why.empty()) why = disagreement(f.contacts, r, mu);
     bool fc = is_force_closure_shared(f.contacts, mu);
     if (why.empty() && previous && !fc) why = "closure lost at larger mu = " + to_json(mu).get<std::string>();
-    if (why.empty() && force_closure_at_root(f.contacts, RealRoot<Q>::rational(mu)) != fc)
+    if (why.empty() && signs_only(f.contacts, mu) != fc)
       why = "the sign-only test disagrees at mu = " + to_json(mu).get<std::string>();
     previous = fc;
   }
