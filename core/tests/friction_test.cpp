@@ -203,6 +203,19 @@ TYPED_TEST(Friction, PolynomialGcdSturmAndRationalRoots) {
   EXPECT_EQ(simplest_between(q<FT>(1, 3), std::optional<FT>(q<FT>(1, 2))), q<FT>(2, 5));
   EXPECT_EQ(simplest_between(FT(0), std::optional<FT>(q<FT>(1, 100))), q<FT>(1, 101));
   EXPECT_EQ(square_free(Poly<FT>{FT(1), FT(-2), FT(1)}), (Poly<FT>{FT(-1), FT(1)}));
+  // The shortcuts of settle_rational: proved irrational, or not proved.
+  EXPECT_TRUE(no_rational_root<FT>(integer_coefficients(x2m2)));
+  EXPECT_FALSE(no_rational_root<FT>(integer_coefficients(Poly<FT>{FT(-9), FT(0), FT(4)})));  // (2x - 3)(2x + 3)
+  EXPECT_TRUE(no_rational_root<FT>(integer_coefficients(Poly<FT>{FT(-2), FT(0), FT(0), FT(1)})));  // x^3 - 2
+  EXPECT_FALSE(no_rational_root<FT>(integer_coefficients(cubic)));
+  EXPECT_FALSE(no_rational_root<FT>(integer_coefficients(Poly<FT>{q<FT>(3, 2), FT(-2), q<FT>(-5, 2), FT(1)})));  // (x - 1/2)(x - 3)(x + 1)
+  RealRoot<FT> half{Poly<FT>{q<FT>(3, 2), FT(-2), q<FT>(-5, 2), FT(1)}, FT(0), FT(1), false};
+  settle_rational(half);
+  EXPECT_TRUE(half.exact);
+  EXPECT_EQ(half.lo, q<FT>(1, 2));
+  RealRoot<FT> cbrt2{Poly<FT>{FT(-2), FT(0), FT(0), FT(1)}, FT(1), FT(2), false};
+  settle_rational(cbrt2);
+  EXPECT_FALSE(cbrt2.exact);
 }
 
 TYPED_TEST(Friction, SignsDecidePositiveSpanLikeTheWrenchTest) {

@@ -143,6 +143,45 @@ FT evaluate(const Poly<FT>& p, const FT& x) {
   return v;
 }
 
+/// The integer type of FT's numerators (mpz_int, cpp_int).
+template <class FT>
+using IntOf = std::decay_t<decltype(boost::multiprecision::numerator(std::declval<FT>()))>;
+
+/// p times the lcm of its coefficients' denominators: integer coefficients.
+template <class FT>
+std::vector<IntOf<FT>> integer_coefficients(const Poly<FT>& p) {
+  using boost::multiprecision::denominator;
+  using boost::multiprecision::numerator;
+  using Int = IntOf<FT>;
+  Int l(1);
+  for (const auto& c : p) l = boost::multiprecision::lcm(l, Int(denominator(c)));
+  std::vector<Int> out;
+  for (const auto& c : p) out.push_back(Int(Int(numerator(c)) * Int(l / Int(denominator(c)))));
+  return out;
+}
+
+/// Sign of a(x) for integer coefficients a and x = n/d (d > 0): the sign of
+/// sum a_i n^i d^(deg-i), in integers (no gcd per operation, unlike rational
+/// Horner at a long x).
+template <class FT>
+int psign_int(const std::vector<IntOf<FT>>& a, const FT& x) {
+  using Int = IntOf<FT>;
+  if (a.empty()) return 0;
+  const Int n(boost::multiprecision::numerator(x)), d(boost::multiprecision::denominator(x));
+  Int v = a.back(), dp(1);
+  for (std::size_t i = a.size() - 1; i-- > 0;) {
+    dp *= d;
+    v = Int(v * n) + Int(a[i] * dp);
+  }
+  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+}
+
+/// Sign of p(x), exactly.
+template <class FT>
+int psign(const Poly<FT>& p, const FT& x) {
+  return psign_int(integer_coefficients(p), x);
+}
+
 template <class FT>
 Poly<FT> derivative(const Poly<FT>& p) {
   Poly<FT> d;
@@ -215,7 +254,7 @@ template <class FT>
 int sign_changes(const std::vector<Poly<FT>>& sturm, const FT& x) {
   int changes = 0, last = 0;
   for (const auto& p : sturm) {
-    int s = sign_of(evaluate(p, x));
+    int s = psign(p, x);
     if (s == 0) continue;
     if (last != 0 && s != last) ++changes;
     last = s;
@@ -239,22 +278,37 @@ struct RealRoot {
   Poly<FT> poly;
   FT lo, hi;
   bool exact = false;
+  int sign_lo = 0;  ///< sign of poly at lo when known (0: not yet computed)
+  std::vector<IntOf<FT>> ipoly;  ///< poly with integer coefficients, when computed
+
+  /// Sign of poly at x.
+  int eval_sign(const FT& x) {
+    if (ipoly.empty()) ipoly = integer_coefficients(poly);
+    return psign_int(ipoly, x);
+  }
 
   static RealRoot rational(const FT& x) { return {Poly<FT>{-x, FT(1)}, x, x, true}; }
 
+  int sign_at_lo() {
+    if (sign_lo == 0) sign_lo = eval_sign(lo);
+    return sign_lo;
+  }
+  /// Shrinks the open interval at v (strictly inside), where poly has sign sv.
+  void split(const FT& v, int sv) {
+    if (sv == 0) {
+      lo = hi = v;
+      exact = true;
+    } else if (sv == sign_at_lo()) {
+      lo = v;
+    } else {
+      hi = v;
+    }
+  }
   /// Halves the interval (or finds the root exactly at its midpoint).
   void refine() {
     if (exact) return;
     FT m = (lo + hi) / FT(2);
-    int sm = sign_of(evaluate(poly, m));
-    if (sm == 0) {
-      lo = hi = m;
-      exact = true;
-    } else if (sm == sign_of(evaluate(poly, lo))) {
-      lo = m;
-    } else {
-      hi = m;
-    }
+    split(m, eval_sign(m));
   }
   void refine_to(const FT& width) {
     while (!exact && width < hi - lo) refine();
@@ -264,7 +318,8 @@ struct RealRoot {
 /// -1, 0, +1 as x <, =, > y, exactly (refines both).
 template <class FT>
 int compare(RealRoot<FT>& x, RealRoot<FT>& y) {
-  while (true) {
+  std::optional<Poly<FT>> g;  // gcd of the two polynomials, once needed
+  for (int round = 0;; ++round) {
     if (x.exact && y.exact) return (y.lo < x.lo) - (x.lo < y.lo);
     if (x.hi < y.lo || (x.hi == y.lo && !(x.exact && y.exact))) return -1;
     if (y.hi < x.lo || (y.hi == x.lo && !(x.exact && y.exact))) return 1;
@@ -272,18 +327,19 @@ int compare(RealRoot<FT>& x, RealRoot<FT>& y) {
     if (x.exact != y.exact) {
       RealRoot<FT>& open = x.exact ? y : x;
       const FT v = x.exact ? x.lo : y.lo;  // strictly inside open's interval
-      int s = sign_of(evaluate(open.poly, v));
+      int s = open.eval_sign(v);
       if (s == 0) return 0;  // open's only root in its interval
-      if (s == sign_of(evaluate(open.poly, open.lo))) open.lo = v;
-      else open.hi = v;
+      open.split(v, s);
       continue;
     }
-    Poly<FT> g = poly_gcd(x.poly, y.poly);
-    if (degree(g) >= 1) {
-      FT lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
-      // g divides both, so it has no root at lo or hi (each is an end of
-      // one of the intervals); it has at most one root in the overlap.
-      if (sign_of(evaluate(g, lo)) * sign_of(evaluate(g, hi)) < 0) return 0;
+    if (round >= 8) {  // distinct roots usually separate within a few halvings
+      if (!g) g = poly_gcd(x.poly, y.poly);
+      if (degree(*g) >= 1) {
+        FT lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
+        // g divides both, so it has no root at lo or hi (each is an end of
+        // one of the intervals); it has at most one root in the overlap.
+        if (psign(*g, lo) * psign(*g, hi) < 0) return 0;
+      }
     }
     x.refine();
     y.refine();
@@ -295,17 +351,23 @@ template <class FT>
 int sign_at(const Poly<FT>& q_in, RealRoot<FT> r) {
   Poly<FT> q = trimmed(q_in);
   if (q.empty()) return 0;
-  if (r.exact) return sign_of(evaluate(q, r.lo));
+  if (r.exact) return psign(q, r.lo);
   Poly<FT> g = poly_gcd(r.poly, q);
-  if (degree(g) >= 1 && sign_of(evaluate(g, r.lo)) * sign_of(evaluate(g, r.hi)) < 0) return 0;
+  if (degree(g) >= 1 && psign(g, r.lo) * psign(g, r.hi) < 0) return 0;
   auto sturm = sturm_sequence(square_free(q));
   while (true) {
-    if (sign_of(evaluate(q, r.lo)) != 0 && sign_of(evaluate(q, r.hi)) != 0 && roots_between(sturm, r.lo, r.hi) == 0)
-      return sign_of(evaluate(q, (r.lo + r.hi) / FT(2)));
+    if (psign(q, r.lo) != 0 && psign(q, r.hi) != 0 && roots_between(sturm, r.lo, r.hi) == 0)
+      return psign(q, FT((r.lo + r.hi) / FT(2)));
     r.refine();
-    if (r.exact) return sign_of(evaluate(q, r.lo));
+    if (r.exact) return psign(q, r.lo);
   }
 }
+
+/// The roots of square-free p in the open (a, b) (p(a), p(b) nonzero), p's
+/// Sturm sequence given.
+template <class FT>
+void isolate_roots(const Poly<FT>& p, const std::vector<Poly<FT>>& sturm, const FT& a, const FT& b,
+                   std::vector<RealRoot<FT>>& out);
 
 /// The roots of square-free p in the open (a, b) (p(a), p(b) nonzero).
 template <class FT>
@@ -317,7 +379,12 @@ void isolate_roots(Poly<FT> p, const FT& a, const FT& b, std::vector<RealRoot<FT
     if (a < x && x < b) out.push_back(RealRoot<FT>::rational(x));
     return;
   }
-  auto sturm = sturm_sequence(p);
+  isolate_roots(p, sturm_sequence(p), a, b, out);
+}
+
+template <class FT>
+void isolate_roots(const Poly<FT>& p, const std::vector<Poly<FT>>& sturm, const FT& a, const FT& b,
+                   std::vector<RealRoot<FT>>& out) {
   int n = roots_between(sturm, a, b);
   if (n == 0) return;
   if (n == 1) {
@@ -325,13 +392,13 @@ void isolate_roots(Poly<FT> p, const FT& a, const FT& b, std::vector<RealRoot<FT
     return;
   }
   FT m = (a + b) / FT(2);
-  if (sign_of(evaluate(p, m)) == 0) {  // a rational root: record it and deflate
+  if (psign(p, m) == 0) {  // a rational root: record it and deflate
     out.push_back(RealRoot<FT>::rational(m));
     isolate_roots(divide(p, Poly<FT>{-m, FT(1)}).first, a, b, out);
     return;
   }
-  isolate_roots(p, a, m, out);
-  isolate_roots(p, m, b, out);
+  isolate_roots(p, sturm, a, m, out);
+  isolate_roots(p, sturm, m, b, out);
 }
 
 /// floor(x) for x >= 0.
@@ -354,31 +421,73 @@ FT simplest_between(FT lo, std::optional<FT> hi) {
   return f + FT(1) / simplest_between(FT(1) / (*hi - f), inv_hi_lo);
 }
 
+/// The simplest rational in r's open interval (either sign).
+template <class FT>
+FT simplest_in(const RealRoot<FT>& r) {
+  if (sign_of(r.lo) < 0 && sign_of(r.hi) > 0) return FT(0);
+  if (sign_of(r.hi) <= 0) return FT(-simplest_between(FT(-r.hi), std::optional<FT>(FT(-r.lo))));
+  return simplest_between(r.lo, std::optional<FT>(r.hi));
+}
+
+/// True when the integer polynomial a (degree 2 or 3) provably has no rational
+/// root: degree 2, a non-square discriminant; degree 3, no root modulo some
+/// small prime not dividing the leading coefficient (a rational root p/q gives
+/// the root p q^-1 mod l). False means "not proved", not "rational".
+template <class FT>
+bool no_rational_root(const std::vector<IntOf<FT>>& a) {
+  using Int = IntOf<FT>;
+  if (a.size() == 3) {
+    Int disc = Int(a[1] * a[1]) - Int(Int(4) * Int(a[2] * a[0]));
+    if (disc < 0) return true;
+    Int root = boost::multiprecision::sqrt(disc);
+    return root * root != disc;
+  }
+  if (a.size() != 4) return false;
+  static const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+                               73, 79, 83, 89, 97, 101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157, 163};
+  for (int l : primes) {
+    long long m[4];
+    for (int i = 0; i < 4; ++i) {
+      Int x = a[static_cast<std::size_t>(i)] % Int(l);
+      m[i] = x.template convert_to<long long>();
+      if (m[i] < 0) m[i] += l;
+    }
+    if (m[3] == 0) continue;  // l divides the leading coefficient
+    bool root = false;
+    for (long long x = 0; x < l && !root; ++x) root = ((m[3] * x + m[2]) % l * x % l * x + m[1] * x + m[0]) % l == 0;
+    if (!root) return true;
+  }
+  return false;
+}
+
 /// Makes r exact when its value is rational. A rational root p/q (lowest
 /// terms) of an integer polynomial has q dividing the leading coefficient L;
 /// two fractions with denominators <= |L| differ by at least 1/L^2, so once the
 /// interval is narrower the simplest fraction in it is the only candidate.
+/// Shortcuts: a degree-2 or -3 polynomial proved to have no rational root
+/// (no_rational_root) leaves r as it is; the simplest fraction is tried along
+/// the way, so a rational root with a short denominator is found early.
 template <class FT>
 void settle_rational(RealRoot<FT>& r) {
   if (r.exact) return;
-  using boost::multiprecision::denominator;
-  using boost::multiprecision::numerator;
-  using Int = std::decay_t<decltype(numerator(std::declval<FT>()))>;
-  Int l(1);
-  for (const auto& c : r.poly) l = boost::multiprecision::lcm(l, Int(denominator(c)));
-  FT lead = r.poly.back() * FT(l);
+  auto a = integer_coefficients(r.poly);
+  if (no_rational_root<FT>(a)) return;
+  FT lead = FT(a.back());
   if (sign_of(lead) < 0) lead = -lead;
   FT width = FT(1) / (lead * lead);
-  while (!r.exact && !(r.hi - r.lo < width)) r.refine();
-  if (r.exact) return;
-  FT lo = r.lo;
-  bool negative = sign_of(r.hi) <= 0;
-  if (sign_of(lo) < 0 && !negative) {  // straddles 0: 0 is the simplest
-    if (sign_of(evaluate(r.poly, FT(0))) == 0) r = RealRoot<FT>::rational(FT(0));
-    return;
+  for (int step = 0; !r.exact && !(r.hi - r.lo < width); ++step) {
+    if (step % 16 == 0) {
+      FT s = simplest_in(r);
+      if (r.eval_sign(s) == 0) {
+        r = RealRoot<FT>::rational(s);
+        return;
+      }
+    }
+    r.refine();
   }
-  FT s = negative ? FT(-simplest_between(FT(-r.hi), std::optional<FT>(FT(-r.lo)))) : simplest_between(r.lo, std::optional<FT>(r.hi));
-  if (sign_of(evaluate(r.poly, s)) == 0) r = RealRoot<FT>::rational(s);
+  if (r.exact) return;
+  FT s = simplest_in(r);
+  if (r.eval_sign(s) == 0) r = RealRoot<FT>::rational(s);
 }
 
 // ------------------------------------------------ the critical coefficient mu*
@@ -502,7 +611,8 @@ CriticalFriction<FT> critical_friction(const std::vector<PointContact<FT>>& cont
       right.refine();
     }
     if (g > 0) distinct[g - 1] = left;
-    return (left.hi + right.lo) / FT(2);
+    // The simplest rational of the gap: short numbers for the wrench test.
+    return simplest_between(left.hi, std::optional<FT>(right.lo));
   };
   std::size_t lo = 0, hi = distinct.size();  // the first true gap is in [lo, hi]
   while (lo < hi) {
