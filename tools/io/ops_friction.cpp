@@ -4,6 +4,7 @@
 #include "dexrot/friction.hpp"
 #include "dexrot/io/json_io.hpp"
 
+#include <functional>
 #include <string>
 
 namespace dexrot::io {
@@ -73,6 +74,21 @@ std::optional<json> frictional_force_closure(const json& query) {
   return out;
 }
 
+/// too_large when a rational string anywhere in query[field] is longer than
+/// `limit` characters (the polynomial algebra of critical_friction grows with them).
+void limit_rational_text(const json& query, const char* field, std::size_t limit) {
+  if (!query.is_object() || !query.contains(field)) return;
+  std::function<void(const json&)> walk = [&](const json& v) {
+    if (v.is_string() && v.get_ref<const std::string&>().size() > limit)
+      throw InputError(ErrorCode::too_large, "field \"" + std::string(field) + "\": critical_friction takes rationals of at most " +
+                                                 std::to_string(limit) + " characters; got one of " +
+                                                 std::to_string(v.get_ref<const std::string&>().size()));
+    if (v.is_array() || v.is_object())
+      for (const auto& x : v) walk(x);
+  };
+  walk(query.at(field));
+}
+
 template <class FT>
 json critical_friction_op(const json& query) {
   const json& list = require_field(query, "contacts");
@@ -80,6 +96,8 @@ json critical_friction_op(const json& query) {
     throw InputError(ErrorCode::too_large, "field \"contacts\": critical_friction takes at most " +
                                                std::to_string(max_friction_contacts) + " contacts; got " +
                                                std::to_string(list.size()));
+  limit_rational_text(query, "contacts", max_friction_rational_chars);
+  limit_rational_text(query, "polygon", max_friction_rational_chars);
   auto poly = optional_polygon<FT>(query);
   std::vector<PointContact<FT>> contacts = contacts_field<FT>(query, poly);
   for (std::size_t a = 0; a < list.size(); ++a)

@@ -145,6 +145,14 @@ TEST(FrictionOracle, ErrorsOfTheNewFields) {
   expect_error(ask(crit), "degenerate");
   crit["contacts"] = json(io::max_friction_contacts + 1, edge_contact(0, {1, 0}));
   expect_error(ask(crit), "too_large");
+  crit["contacts"] = {raw_contact({std::string(41, '1'), 0}, {0, 1})};
+  EXPECT_NE(expect_error(ask(crit), "too_large").find("40 characters"), std::string::npos);
+  crit["contacts"] = {raw_contact({std::string(40, '1'), 0}, {0, 1})};
+  EXPECT_EQ(ask(crit)["kind"], "none");
+  json long_polygon = crit;
+  long_polygon["polygon"] = {{0, 0}, {std::string(41, '2'), 0}, {0, 2}};
+  long_polygon["contacts"] = {edge_contact(0, {1, 0})};
+  expect_error(ask(long_polygon), "too_large");
   crit["contacts"] = {edge_contact(0, {1, 0})};
   crit["width"] = "0";
   expect_error(ask(crit), "parse");

@@ -29,8 +29,12 @@
 
 namespace dexrot::io {
 
-/// critical_friction examines every triple of 2k edge wrenches.
+/// critical_friction examines every triple of 2k edge wrenches with exact
+/// polynomial algebra: at most 8 contacts, and rationals (as strings, in its
+/// contacts and polygon) of at most 40 characters, else too_large. Worst case
+/// measured: about 1 s (mpq) and 12 s (cpp) for 8 raw contacts.
 inline constexpr std::size_t max_friction_contacts = 8;
+inline constexpr std::size_t max_friction_rational_chars = 40;
 
 /// The force_closure handler: `frictionless` when no contact has a positive
 /// mu (mu fields validated first), the frictional test otherwise.
