@@ -57,6 +57,12 @@ std::optional<json> frictional_force_closure(const json& query) {
   bool frictional = false;
   for (const auto& m : mu) frictional |= sign_of(m) > 0;
   if (!frictional) return std::nullopt;
+  std::size_t count = 0;
+  for (const auto& m : mu) count += sign_of(m) > 0 ? 2 : 1;
+  if (count > max_contacts)
+    throw InputError(ErrorCode::too_large, "field \"contacts\": " + std::to_string(count) +
+                                               " wrenches (a contact with mu > 0 has two); the limit is " +
+                                               std::to_string(max_contacts));
   std::vector<Wrench<FT>> normal, edges;
   json cones = json::array();
   for (std::size_t a = 0; a < contacts.size(); ++a) {

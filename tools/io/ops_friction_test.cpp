@@ -139,6 +139,12 @@ TEST(FrictionOracle, ErrorsOfTheNewFields) {
   expect_error(ask(offset_pair("1/0", "1")), "parse");
   // mu on a raw contact with a zero push: its cone is undefined.
   expect_error(ask({{"op", "force_closure"}, {"contacts", {with_mu(raw_contact({0, 0}, {0, 0}), "1/2")}}}), "degenerate");
+  // A contact with mu > 0 has two wrenches: at most 16 wrenches (the frictionless limit).
+  json many = {{"op", "force_closure"}, {"polygon", square()},
+               {"contacts", json(io::max_contacts / 2 + 1, with_mu(edge_contact(0, {1, 0}), "1"))}};
+  expect_error(ask(many), "too_large");
+  many["contacts"] = json(io::max_contacts / 2, with_mu(edge_contact(0, {1, 0}), "1"));
+  EXPECT_EQ(ask(many)["force_closure"], false);
   json crit = {{"op", "critical_friction"}, {"polygon", square()}, {"contacts", {with_mu(edge_contact(0, {1, 0}), "1")}}};
   expect_error(ask(crit), "parse");  // critical_friction's contacts share the mu it searches
   crit["contacts"] = {raw_contact({0, 0}, {0, 0})};

@@ -7,7 +7,8 @@
 //   wrenches (each contact's normal wrench, as today), cone_wrenches (per
 //   contact its edge wrenches: [w(n + mu n_perp), w(n - mu n_perp)], or [w(n)]
 //   when its mu is 0), rank, force_closure and unresisted (when not force
-//   closure) of all the edge wrenches.
+//   closure) of all the edge wrenches; at most io::max_contacts edge wrenches
+//   (a contact with mu > 0 has two), else too_large.
 // critical_friction: in contacts (at most max_friction_contacts, no "mu": they
 //   share the one mu searched for), polygon (for edge contacts), optional width
 //   (a positive rational: the isolating interval is refined to at most that).
