@@ -4,6 +4,7 @@
 #include "props.hpp"
 
 #include "dexrot/io/json_io.hpp"
+#include "dexrot/io/oracle.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/tracking.hpp"
 
@@ -34,6 +35,26 @@ TEST(Backends, MpqAndCppRationalAgreeOnTrack) {
     json q = lemma2->generate(src);
     ASSERT_EQ(track_answer<Rational>(q), track_answer<CppRational>(q)) << q.dump();
   }
+}
+
+// Frictional force_closure and critical_friction (mu*, its polynomial and
+// interval, closure at mu*) answer identically on both backends.
+TEST(Backends, MpqAndCppRationalAgreeOnFriction) {
+  std::size_t n = dexrot::props::case_count();
+  std::size_t algebraic = 0;
+  for (const char* label : {"F.two_finger", "F.monotone"}) {
+    const Claim* claim = find_claim(label, std::string(label) == "F.two_finger" ? "nguyen" : "critical_switch");
+    ASSERT_NE(claim, nullptr);
+    for (std::size_t c = 0; c < n; ++c) {
+      PrngSource src(c);
+      json q = claim->generate(src);
+      json mpq = io::answer(q);
+      q["backend"] = "cpp";
+      ASSERT_EQ(mpq, io::answer(q)) << q.dump();
+      algebraic += mpq.value("kind", "") == "algebraic";
+    }
+  }
+  EXPECT_GT(algebraic, 0u);
 }
 
 }  // namespace
