@@ -17,7 +17,7 @@ const char* expectation_name(Expectation e) {
 const std::vector<Claim>& all_claims() {
   static const std::vector<Claim> claims = [] {
     std::vector<Claim> all;
-    for (auto group : {lemma_claims, blocking_claims, robust_claims, polygon_claims, gait_claims})
+    for (auto group : {lemma_claims, blocking_claims, robust_claims, polygon_claims, gait_claims, friction_claims})
       for (auto& c : group()) all.push_back(std::move(c));
     return all;
   }();
@@ -107,6 +107,9 @@ const std::vector<Headline>& headlines() {
        "the algorithm of section 2.2 as printed (steps 1-4: precalculated slip, fingers reassigned at every block or "
        "contact about to slide off) on the triangle it is given; the robust version needs lemma 3's condition, so its "
        "readings are variants"},
+      {"F.two_finger [nguyen]", "Nguyen's criterion as stated, each finger with its own mu"},
+      {"F.monotone [critical_switch]", "the only reading: monotone in mu, switching at the exact mu*"},
+      {"F.frictionless_limit [mu_zero]", "the only reading (SPEC 2e: mu = 0 is today's contact)"},
   };
   return h;
 }
