@@ -300,6 +300,7 @@ std::vector<Claim> polygon_claims() {
                "'minimal' read as least area: cutting one corner never decreases their number", "containing_triangles",
                E::to_find_out, corner_cut_query, [](const json& q) { return check_more_edges(q, false, true); },
                {"n >= 5"}});
+  for (auto& x : c) x.assesses_degeneracy = true;
   return c;
 }
 
