@@ -116,23 +116,8 @@ json critical_friction_op(const json& query) {
     if (sign_of(*width) <= 0) throw_parse("width", "the interval width must be a positive rational");
   }
   CriticalFriction<FT> r = critical_friction(contacts);
-  using Kind = typename CriticalFriction<FT>::Kind;
-  json out = {{"candidates", r.candidates}, {"upper", to_json(r.upper)}};
-  if (r.kind == Kind::none) {
-    out["kind"] = "none";
-    return out;
-  }
-  out["force_closure_at_mu_star"] = r.force_closure_at_mu_star;
-  if (r.kind == Kind::rational) {
-    out["kind"] = "rational";
-    out["mu_star"] = to_json(r.mu_star.lo);
-    return out;
-  }
-  if (width) r.mu_star.refine_to(*width);
-  out["kind"] = "algebraic";
-  out["polynomial"] = to_json(integer_polynomial(r.mu_star.poly));
-  out["interval"] = to_json(std::array<FT, 2>{r.mu_star.lo, r.mu_star.hi});
-  return out;
+  if (width && r.kind == CriticalFriction<FT>::Kind::algebraic) r.mu_star.refine_to(*width);
+  return to_json(r);
 }
 
 }  // namespace
@@ -152,5 +137,28 @@ Handler critical_friction_handler() {
                                              : critical_friction_op<Rational>(query);
   };
 }
+
+template <class FT>
+json to_json(const CriticalFriction<FT>& r) {
+  using Kind = typename CriticalFriction<FT>::Kind;
+  json out = {{"candidates", r.candidates}, {"upper", to_json(r.upper)}};
+  if (r.kind == Kind::none) {
+    out["kind"] = "none";
+    return out;
+  }
+  out["force_closure_at_mu_star"] = r.force_closure_at_mu_star;
+  if (r.kind == Kind::rational) {
+    out["kind"] = "rational";
+    out["mu_star"] = to_json(r.mu_star.lo);
+    return out;
+  }
+  out["kind"] = "algebraic";
+  out["polynomial"] = to_json(integer_polynomial(r.mu_star.poly));
+  out["interval"] = to_json(std::array<FT, 2>{r.mu_star.lo, r.mu_star.hi});
+  return out;
+}
+
+template json to_json<Rational>(const CriticalFriction<Rational>&);
+template json to_json<CppRational>(const CriticalFriction<CppRational>&);
 
 }  // namespace dexrot::io

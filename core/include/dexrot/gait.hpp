@@ -153,6 +153,17 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
   int free_finger = 0;
   int stalled = 0;  // slip mode: consecutive steps without motion
   std::optional<std::pair<Contact, int>> near_end;  // slip mode: a contact stopped just short of this edge end
+  // Reassign after step s: f_{s+1} released, the free finger pushes; the triple
+  // turns and the new fixed fingers are the old second fixed one and the pusher.
+  auto hand_over = [&](std::size_t s, const Point2<FT>& Qb, const Point2<FT>& Rb) {
+    edges = {edges[1], edges[2], sequence[(s + 3) % p]};
+    P = Qb;
+    Q = Rb;
+    free_finger = (free_finger + 1) % 4;
+    if (P != Q) return true;
+    out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
+    return false;
+  };
   for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
     if (s == max_steps) {
       out.reason = "step limit of " + std::to_string(max_steps) + " reached";
@@ -249,14 +260,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
         if (near_end->first == Contact::P) near_end.reset();
         else near_end->first = near_end->first == Contact::Q ? Contact::P : Contact::Q;
       }
-      edges = {b, c, sequence[(s + 3) % p]};
-      P = Qb;
-      Q = Rb;
-      free_finger = (free_finger + 1) % 4;
-      if (P == Q) {
-        out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
-        return out;
-      }
+      if (!hand_over(s, Qb, Rb)) return out;
       continue;
     }
     if (!reaches(ev, EventKind::blocked_j)) {
@@ -291,15 +295,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     step.equilibrium_end = detail::concurrent_at(g, c, *end, Rb);
     out.steps.push_back(step);
     if (compare(turned, goal) >= 0) break;  // reached: no hand-over needed
-    // Reassign: f_{s+1} released, the free finger pushes; the triple turns.
-    edges = {b, c, sequence[(s + 3) % p]};
-    P = Qb;
-    Q = Rb;
-    free_finger = (free_finger + 1) % 4;
-    if (P == Q) {
-      out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
-      return out;
-    }
+    if (!hand_over(s, Qb, Rb)) return out;
   }
   out.reached = true;
   return out;

@@ -29,6 +29,20 @@ GripAt grip_at(const json& q, const char* t_field) {
   return {std::move(g), std::move(t), std::move(pose)};
 }
 
+std::optional<ThreeFingerGrip> three_finger_grip(const json& q) {
+  GripAt at = grip_at(q);
+  const Grip<Q>& g = at.grip;
+  const Pose<Q>& pose = at.pose;
+  std::size_t k = k_of(q, g);
+  TrackingState<Q> st = tracking_state(g, k, pose);
+  if (sign_of(st.s_M) < 0 || sign_of(Q(st.s_M - 1)) > 0) return std::nullopt;
+  const auto& poly = g.polygon();
+  std::vector<PointContact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
+                                 {g.Q(), -pose.direction_to_plane(poly.outward_normal(g.j()))},
+                                 {st.M, -pose.direction_to_plane(poly.outward_normal(k))}};
+  return ThreeFingerGrip{std::move(at), std::move(st), std::move(c)};
+}
+
 std::size_t k_of(const json& q, const Grip<Q>& g) {
   long long k = io::index_field(q, "k");
   check_tracking_edge(g, k);

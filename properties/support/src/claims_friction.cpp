@@ -5,6 +5,8 @@
 // the query with core/include/dexrot/friction.hpp.
 #include "dexrot/support/claim_kit.hpp"
 
+#include "dexrot/io/ops_friction.hpp"
+
 #include "dexrot/friction.hpp"
 #include "dexrot/io/oracle.hpp"
 
@@ -104,23 +106,7 @@ FrictionQuery read_query(const json& q) {
   return {std::move(poly), std::move(contacts), std::move(mu)};
 }
 
-json critical_json(const CriticalFriction<Q>& r) {
-  json out = {{"candidates", r.candidates}, {"upper", to_json(r.upper)}};
-  if (r.kind == Kind::none) {
-    out["kind"] = "none";
-    return out;
-  }
-  out["force_closure_at_mu_star"] = r.force_closure_at_mu_star;
-  if (r.kind == Kind::rational) {
-    out["kind"] = "rational";
-    out["mu_star"] = to_json(r.mu_star.lo);
-  } else {
-    out["kind"] = "algebraic";
-    out["polynomial"] = to_json(integer_polynomial(r.mu_star.poly));
-    out["interval"] = to_json(std::array<Q, 2>{r.mu_star.lo, r.mu_star.hi});
-  }
-  return out;
-}
+json critical_json(const CriticalFriction<Q>& r) { return io::to_json(r); }
 
 /// A reason why force closure at the rational mu contradicts the computed mu*
 /// (closure iff mu > mu*, or mu == mu* and closure there); "" when it agrees.
@@ -222,14 +208,12 @@ Outcome check_monotone(const json& q) {
 /// tracking finger at M, force lines concurrent at G) has a finite mu* and is
 /// force closure at every probed mu > mu* and at none below.
 Outcome check_grip_with_friction(const json& q) {
-  auto [g, t, pose] = grip_at(q);
-  std::size_t k = k_of(q, g);
-  auto st = tracking_state(g, k, pose);
-  if (!in_unit_interval(st.s_M)) return not_met("the tracking foot M is off e_k");
-  const auto& poly = g.polygon();
-  std::vector<PointContact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
-                                 {g.Q(), -pose.direction_to_plane(poly.outward_normal(g.j()))},
-                                 {st.M, -pose.direction_to_plane(poly.outward_normal(k))}};
+  auto grip = three_finger_grip(q);
+  if (!grip) return not_met("the tracking foot M is off e_k");
+  const Grip<Q>& g = grip->at.grip;
+  const TrackingState<Q>& st = grip->state;
+  const std::vector<PointContact<Q>>& c = grip->contacts;
+  const ConvexPolygon<Q>& poly = g.polygon();
   CriticalFriction<Q> r = critical_friction(c);
   std::string why = r.kind == Kind::none ? "never force closure, whatever mu" : "";
   for (const Q& mu : probes(r))

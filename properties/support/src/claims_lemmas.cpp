@@ -304,14 +304,11 @@ Outcome check_four_sometimes(const json& q) {
 /// The abstract's reading: the three-finger equilibrium grip (P, Q and the
 /// tracking finger at M, force lines concurrent at G) is force closure.
 Outcome check_three_finger_grip_printed(const json& q) {
-  auto [g, t, pose] = grip_at(q);
-  std::size_t k = k_of(q, g);
-  auto st = tracking_state(g, k, pose);
-  if (!in_unit_interval(st.s_M)) return not_met("the tracking foot M is off e_k");
-  const auto& poly = g.polygon();
-  std::vector<PointContact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
-                            {g.Q(), -pose.direction_to_plane(poly.outward_normal(g.j()))},
-                            {st.M, -pose.direction_to_plane(poly.outward_normal(k))}};
+  auto grip = three_finger_grip(q);
+  if (!grip) return not_met("the tracking foot M is off e_k");
+  const Grip<Q>& g = grip->at.grip;
+  const TrackingState<Q>& st = grip->state;
+  const std::vector<PointContact<Q>>& c = grip->contacts;
   std::vector<Wrench<Q>> w;
   for (const auto& x : c) w.push_back(contact_wrench(x));
   auto y = unresisted_direction(w);

@@ -5,6 +5,7 @@
 // the theorem; ...). claims.cpp concatenates them.
 #pragma once
 
+#include "dexrot/force_closure.hpp"
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/support/generators.hpp"
@@ -29,6 +30,17 @@ GripAt grip_at(const json& q, const char* t_field = "t");
 
 /// The query's tracking edge k, validated against the grip.
 std::size_t k_of(const json& q, const Grip<Q>& g);
+
+/// The abstract's three-finger grip of a query (grip.force_closure): the fixed
+/// fingers P, Q and the tracking finger at the foot M of G on e_k (force lines
+/// concurrent at G), each pushing along its inward normal at the query's pose;
+/// std::nullopt when M is off e_k.
+struct ThreeFingerGrip {
+  GripAt at;
+  TrackingState<Q> state;               ///< G, M, s_M at the pose
+  std::vector<PointContact<Q>> contacts;  ///< P, Q, M (plane), inward normals
+};
+std::optional<ThreeFingerGrip> three_finger_grip(const json& q);
 
 /// An outcome that met its hypothesis.
 Outcome met(bool holds, json witness);

@@ -24,6 +24,7 @@
 // Definitions: core/include/dexrot/friction.hpp.
 #pragma once
 
+#include "dexrot/friction.hpp"
 #include "dexrot/io/oracle.hpp"
 
 #include <cstddef>
@@ -43,5 +44,10 @@ Handler force_closure_with_friction(Handler frictionless);
 
 /// The handler of `critical_friction` (both backends).
 Handler critical_friction_handler();
+
+/// critical_friction's answer fields for a computed mu* (as the op prints them;
+/// the claim checks record the same in their witnesses).
+template <class FT>
+nlohmann::json to_json(const CriticalFriction<FT>& r);
 
 }  // namespace dexrot::io
