@@ -7,7 +7,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(DEXROT_BUILD_TESTS "Build the property suites and unit tests" ON)
+# Tests are built only when dexrot is the top-level project (not as a subproject).
+option(DEXROT_BUILD_TESTS "Build the property suites and unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(DEXROT_BUILD_TOOLS "Build the dexrot command line tool" ON)
 option(DEXROT_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(DEXROT_FUZZ "Build the fuzz harnesses as libFuzzer binaries (clang)" OFF)
@@ -43,6 +44,11 @@ if(DEXROT_BUILD_TESTS)
   # No #include runs up the stack core <- io <- support <- CLI, no floating
   # point in core/ (ARCHITECTURE.md).
   add_test(NAME layers_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh)
+  # An unrelated CMake project finds the installed package (find_package(dexrot), dexrot::core).
+  add_test(NAME package_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/consumer/check.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/consumer-test)
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
 endif()
 
 add_subdirectory(fuzz)
