@@ -315,35 +315,50 @@ struct Chain {
 /// (indexed by node; nullptr: any valid step), choosing the first valid link
 /// in the choice rule's order, for at most max_steps steps or until a node
 /// repeats when stop_at_repeat.
+namespace detail {
+
+/// The first link out of `node` (the choice rule's order) that is valid from
+/// x and, when `land` is given, lands in land[target]; std::nullopt if none.
+template <class FT>
+std::optional<std::size_t> first_valid_link(const StepGraph<FT>& g, const IntervalOps<FT>& iops, const SetOps<FT>& ops,
+                                            std::size_t node, const RootSpan<FT>& x,
+                                            const std::vector<IntervalSet<FT>>* land) {
+  for (std::size_t li : g.nodes()[node].out) {
+    const StepLink<FT>& L = g.links()[li];
+    if (!iops.contains(L.domain, x)) continue;
+    if (land && !ops.contains((*land)[g.target(li)], L.map(x))) continue;
+    return li;
+  }
+  return std::nullopt;
+}
+
+/// Takes link li from (node, x): moves both on and records the step in c.
+template <class FT>
+void take_link(Chain<FT>& c, const StepGraph<FT>& g, std::size_t li, std::size_t& node, RootSpan<FT>& x) {
+  const StepLink<FT>& L = g.links()[li];
+  x = L.map(x);
+  node = g.target(li);
+  c.links.push_back(li);
+  c.positions.push_back(x);
+  c.rotation = c.rotation + L.rotation.angle();
+}
+
+}  // namespace detail
+
 template <class FT>
 Chain<FT> follow(const StepGraph<FT>& g, std::size_t node, RootSpan<FT> sigma,
                  const std::vector<IntervalSet<FT>>* stay, std::size_t max_steps, bool stop_at_repeat,
                  bool* repeated = nullptr) {
   SetOps<FT> ops = g.ops();
   IntervalOps<FT> iops(g.basis());
-  Chain<FT> c;
-  c.start = node;
-  c.positions.push_back(sigma);
-  c.rotation = AngleValue<FT>::zero();
+  Chain<FT> c{node, {sigma}, {}, AngleValue<FT>::zero()};
   std::vector<bool> seen(g.nodes().size(), false);
   seen[node] = true;
   if (repeated) *repeated = false;
   while (c.links.size() < max_steps) {
-    std::optional<std::size_t> pick;
-    for (std::size_t li : g.nodes()[node].out) {
-      const StepLink<FT>& L = g.links()[li];
-      if (!iops.contains(L.domain, sigma)) continue;
-      if (stay && !ops.contains((*stay)[g.target(li)], L.map(sigma))) continue;
-      pick = li;
-      break;
-    }
+    std::optional<std::size_t> pick = detail::first_valid_link(g, iops, ops, node, sigma, stay);
     if (!pick) break;
-    const StepLink<FT>& L = g.links()[*pick];
-    sigma = L.map(sigma);
-    node = g.target(*pick);
-    c.links.push_back(*pick);
-    c.positions.push_back(sigma);
-    c.rotation = c.rotation + L.rotation.angle();
+    detail::take_link(c, g, *pick, node, sigma);
     if (seen[node] && stop_at_repeat) {
       if (repeated) *repeated = true;
       break;
@@ -361,26 +376,11 @@ Chain<FT> descend(const StepGraph<FT>& g, const SurvivalResult<FT>& res, std::si
                   std::size_t level) {
   SetOps<FT> ops = g.ops();
   IntervalOps<FT> iops(g.basis());
-  Chain<FT> c;
-  c.start = node;
-  c.rotation = AngleValue<FT>::zero();
-  c.positions.push_back(x);
+  Chain<FT> c{node, {x}, {}, AngleValue<FT>::zero()};
   for (std::size_t m = level; m > 0; --m) {
-    std::optional<std::size_t> pick;
-    for (std::size_t li : g.nodes()[node].out) {
-      const StepLink<FT>& L = g.links()[li];
-      if (iops.contains(L.domain, x) && ops.contains(res.W[m - 1][g.target(li)], L.map(x))) {
-        pick = li;
-        break;
-      }
-    }
+    std::optional<std::size_t> pick = detail::first_valid_link(g, iops, ops, node, x, &res.W[m - 1]);
     if (!pick) break;
-    const StepLink<FT>& L = g.links()[*pick];
-    x = L.map(x);
-    node = g.target(*pick);
-    c.links.push_back(*pick);
-    c.positions.push_back(x);
-    c.rotation = c.rotation + L.rotation.angle();
+    detail::take_link(c, g, *pick, node, x);
   }
   return c;
 }

@@ -35,7 +35,7 @@ std::optional<ThreeFingerGrip> three_finger_grip(const json& q) {
   const Pose<Q>& pose = at.pose;
   std::size_t k = k_of(q, g);
   TrackingState<Q> st = tracking_state(g, k, pose);
-  if (sign_of(st.s_M) < 0 || sign_of(Q(st.s_M - 1)) > 0) return std::nullopt;
+  if (!in_unit_interval(st.s_M)) return std::nullopt;
   const auto& poly = g.polygon();
   std::vector<PointContact<Q>> c{{g.P(), -pose.direction_to_plane(poly.outward_normal(g.i()))},
                                  {g.Q(), -pose.direction_to_plane(poly.outward_normal(g.j()))},

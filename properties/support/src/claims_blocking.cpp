@@ -324,34 +324,36 @@ Outcome check_push_motion(const json& q, PushReading reading) {
   if (v0.x == 0 && v0.y == 0) return not_met("G at the corner X of e_i, e_j (no circle)");
   const Vec2<Q> d = poly.direction(k);
   const AngleValue<Q> block = sense == Sense::ccw ? *ev->angle : -*ev->angle;  // |theta_b|
+  // The turning points: where X G_b points along +d_k or -d_k, the first one
+  // reached turning in `sense`; half a turn later the other.
   const AngleValue<Q> d_plus = turn_between(v0, d, sense), d_minus = turn_between(v0, -d, sense);
-  const AngleValue<Q> turning = compare(d_plus, d_minus) <= 0 ? d_plus : d_minus;  // first turning point
+  const bool plus_first = compare(d_plus, d_minus) <= 0;
+  const AngleValue<Q>& turning = plus_first ? d_plus : d_minus;
   const bool at_start = compare(turning, AngleValue<Q>::zero()) == 0;
   // The turning point after the start (when the start itself is one, the next is half a turn on).
-  const AngleValue<Q> next = at_start ? (compare(d_plus, d_minus) <= 0 ? d_minus : d_plus) : turning;
+  const AngleValue<Q>& next = at_start ? (plus_first ? d_minus : d_plus) : turning;
   const int vs_block = compare(next, block);
   // Samples: s_M at the start, at a rational t before the block and (when the
   // motion goes on monotonically) at a rational t after it.
   const Surd<Q>& tb = ev->t.value;
-  auto s_at = [&](const Q& t) { return tracking_state(g, k, g.pose_at(t)).s_M; };
   const Q s0 = tracking_state(g, k, start).s_M;
-  const Q t_before = rational_short_of(tb, 40), s_before = s_at(t_before);
+  const Q t_before = rational_short_of(tb, 40), s_before = tracking_state(g, k, g.pose_at(t_before)).s_M;
+  const int dir = sign_of(Q(s_before - s0));  // the way s_M moves before the block
   json witness = {{"theta_block", to_json(block)}, {"theta_turning", to_json(next)},
-                  {"turning_direction", to_json(compare(d_plus, d_minus) <= 0 ? d : Vec2<Q>(-d))},
+                  {"turning_direction", to_json(plus_first ? d : Vec2<Q>(-d))},
                   {"samples", {{{"t", "0"}, {"sM", to_json(s0)}}, {{"t", to_json(t_before)}, {"sM", to_json(s_before)}}}},
                   {"oracle", event_json(*ev)}};
   std::string stability_tag;
   if (vs_block > 0) {
     // No turning point up to the block: s_M must move strictly one way.
-    if (sign_of(Q(s_before - s0)) == 0) throw std::logic_error("push_motion: s_M constant before the block");
+    if (dir == 0) throw std::logic_error("push_motion: s_M constant before the block");
     // Stability (Corollary 2.1): a pusher displaced along +d_k from M turns the
     // body counterclockwise (torque |d_k|^2 > 0), so the foot follows it iff
     // s_M increases with the signed counterclockwise angle.
-    const bool stable = sign_of(Q(s_before - s0)) == (sense == Sense::ccw ? 1 : -1);
+    const bool stable = dir == (sense == Sense::ccw ? 1 : -1);
     witness["stable"] = stable;
     stability_tag = stable ? "driven stably" : "unstable equilibrium";
     // After the block, until the turning point: a rational t past it with every contact on its edge.
-    const int dir = sign_of(Q(s_before - s0));
     bool found = false;
     for (int bits = 8; bits <= 64 && !found; bits += 8) {
       const Q t_after = rational_beyond(tb, bits);

@@ -147,32 +147,35 @@ Outcome check_gait(const json& q, GaitReading reading) {
   Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
   AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
   Sense want = compare(request, AngleValue<Q>::zero()) < 0 ? Sense::cw : Sense::ccw;
+  json answer;
   if (is_slip(reading)) {
     // Step 2 of the algorithm: the pusher starts in equilibrium, at the foot of G on its edge.
     if (!poly.on_edge(c, foot(g.grip_centre(Pose<Q>::identity()), poly.edge_line(c))))
       return not_met("the foot of G is off the pusher's edge: no equilibrium start");
+    // Stated hypotheses: the run does not stall, and it ends within its step
+    // limit (reached, or stopped by a definite failure). A probe of 16 steps
+    // whose steps vanish is a stall; a run still turning at the query's limit
+    // is undecided; both are counted, not decided. A probe that ends before
+    // its limit is already the whole run (the limit only cuts it off).
+    json probe = q;
+    probe["max_steps"] = 16;
+    answer = io::answer(probe);
+    auto at_limit = [](const json& a) {
+      return !a.contains("error") && !a.at("reached").get<bool>() &&
+             a.at("reason").get<std::string>().find("step limit") != std::string::npos;
+    };
+    if (at_limit(answer)) {
+      if (steps_vanish(answer.at("steps")))
+        return not_met("the slip gait stalls: its steps vanish within 16 steps (a contact left just short of its edge end)");
+      answer = io::answer(q);
+      if (at_limit(answer)) return not_met("undecided: the slip gait still turns at its step limit");
+    }
   } else {
     if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
     if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
+    answer = io::answer(q);
   }
-  if (is_slip(reading)) {
-    // A stated hypothesis: the run does not stall. A probe of 16 steps whose
-    // steps vanish is a stall (counted, not decided); every other run is
-    // decided on the query's full step limit.
-    json probe = q;
-    probe["max_steps"] = 16;
-    json a = io::answer(probe);
-    if (!a.contains("error") && !a.at("reached").get<bool>() && steps_vanish(a.at("steps")))
-      return not_met("the slip gait stalls: its steps vanish within 16 steps (a contact left just short of its edge end)");
-  }
-  json answer = io::answer(q);
   if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
-  // Stated hypothesis of the slip readings: the run ends within the step limit
-  // (reached, or stopped by a definite failure); a run still turning at the
-  // limit is undecided, counted apart.
-  if (is_slip(reading) && !answer.at("reached").get<bool>() &&
-      answer.at("reason").get<std::string>().find("step limit") != std::string::npos)
-    return not_met("undecided: the slip gait still turns at its step limit");
   std::string problem;
   const json& steps = answer.at("steps");
   for (std::size_t n = 0; n < steps.size() && problem.empty(); ++n) {
@@ -202,9 +205,9 @@ Outcome check_gait(const json& q, GaitReading reading) {
     for (const auto& st : steps) {
       const std::string ev = st.at("event");
       if (ev == "partial") continue;
-      (ev == "leaves" ? leaves : ev == "tie" ? leaves : blocked) += 1;
+      (ev == "leaves" || ev == "tie" ? leaves : blocked) += 1;
       if (st.contains("stopped_short")) ++short_;
-      if (st.at("rotation") == json{{"turns", 0}, {"z", {"1", "0"}}}) ++zero;
+      if (angle_from(st.at("rotation")) == AngleValue<Q>::zero()) ++zero;
     }
     if (leaves) o.tags.push_back("reassigned at a contact about to leave");
     if (blocked) o.tags.push_back("reassigned at a block");
@@ -213,8 +216,7 @@ Outcome check_gait(const json& q, GaitReading reading) {
     o.witness["reassigned"] = {{"at_leave", leaves}, {"at_block", blocked}, {"stopped_short", short_}, {"without_motion", zero}};
     if (!reached) {
       const std::string why = answer.at("reason");
-      o.tags.push_back(why.find("stuck") != std::string::npos       ? "stops: stuck"
-                       : why.find("step limit") != std::string::npos ? "stops: step limit"
+      o.tags.push_back(why.find("stuck") != std::string::npos        ? "stops: stuck"
                        : why.find("off its edge") != std::string::npos ? "stops: pusher start off its edge"
                        : why.find("meet") != std::string::npos        ? "stops: fixed fingers meet"
                                                                       : "stops: other");
