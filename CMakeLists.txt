@@ -15,6 +15,12 @@ option(DEXROT_FUZZ "Build the fuzz harnesses as libFuzzer binaries (clang)" OFF)
 set(DEXROT_FUZZ_ENGINE "" CACHE STRING
     "Link flags of the fuzzing engine (empty: -fsanitize=fuzzer; OSS-Fuzz passes $LIB_FUZZING_ENGINE)")
 
+# A compiler cache when the machine has one (speeds rebuilds; not required).
+find_program(DEXROT_CCACHE ccache)
+if(DEXROT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DEXROT_CCACHE})
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEXROT_GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(DEXROT_MPFR REQUIRED IMPORTED_TARGET mpfr)
