@@ -8,8 +8,7 @@
 #include "harness.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto claims =
-      dexrot::fuzz::claims_by_label("claims_gait", {"A.four_finger_gait [failure_explained]", "A.four_finger_gait [non_robust_acute]"});
+  static const auto claims = dexrot::fuzz::holding_claims_of("claims_gait", {"gait"});
   dexrot::fuzz::run_claim_group("claims_gait", claims, data, size);
   return 0;
 }

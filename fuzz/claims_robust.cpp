@@ -7,10 +7,7 @@
 #include "harness.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto claims = dexrot::fuzz::claims_by_label(
-      "claims_robust", {"T.step_map [simulated]", "T.corrected [simple_cycle]", "T.theorem [converse]",
-                        "T.theorem [chain_converse]", "T.gait_agrees [model]", "A.finger_bound [three_finger_revolves]",
-                        "L5.chain [towards_next]"});
+  static const auto claims = dexrot::fuzz::holding_claims_of("claims_robust", {"robust"});
   dexrot::fuzz::run_claim_group("claims_robust", claims, data, size);
   return 0;
 }

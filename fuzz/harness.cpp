@@ -30,17 +30,12 @@ void fail(std::string_view harness, std::string_view what, const json& query, co
   std::abort();
 }
 
-std::vector<const Claim*> claims_by_label(std::string_view harness, std::initializer_list<const char*> labels) {
+std::vector<const Claim*> holding_claims_of(std::string_view harness, std::initializer_list<std::string_view> groups) {
   std::vector<const Claim*> out;
-  for (const char* label : labels) {
-    const Claim* found = nullptr;
-    for (const auto& c : support::all_claims())
-      if (c.label() == label) found = &c;
-    if (!found) fail(harness, std::string("no claim is labelled \"") + label + "\" any more: update the harness's list");
-    if (support::found_failing(*found))
-      fail(harness, std::string("\"") + label + "\" is registered as failing (claims.cpp): a harness runs holding readings only");
-    out.push_back(found);
-  }
+  for (const auto& c : support::all_claims())
+    for (std::string_view g : groups)
+      if (c.group == g && c.found == support::Found::holds) out.push_back(&c);
+  if (out.empty()) fail(harness, "the registry has no holding reading in the harness's groups");
   return out;
 }
 

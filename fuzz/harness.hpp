@@ -30,9 +30,11 @@ using json = nlohmann::json;
 [[noreturn]] void fail(std::string_view harness, std::string_view what, const json& query = json(),
                        const support::Choices* choices = nullptr);
 
-/// The claims with these labels ("L2.circle [lemma2]"); aborts naming any
-/// label that no longer exists (a renamed claim must be renamed here too).
-std::vector<const support::Claim*> claims_by_label(std::string_view harness, std::initializer_list<const char*> labels);
+/// Every reading of the registry's `groups` (Claim::group) that the suite
+/// found to hold: a harness fuzzes a whole group, so a new holding reading is
+/// fuzzed without touching the harness. Aborts when the groups hold none.
+std::vector<const support::Claim*> holding_claims_of(std::string_view harness,
+                                                     std::initializer_list<std::string_view> groups);
 
 /// The structured harness body: the bytes pick one of `claims` and decode
 /// into its generated query (FdpSource); the check runs on it. Aborts when

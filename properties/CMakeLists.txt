@@ -3,7 +3,7 @@
 include(GoogleTest)
 
 add_library(dexrot_rc_main STATIC rc_main.cpp)
-target_link_libraries(dexrot_rc_main PUBLIC GTest::gtest rapidcheck)
+target_link_libraries(dexrot_rc_main PUBLIC GTest::gtest rapidcheck dexrot::support)
 
 function(dexrot_property name)
   add_executable(${name} ${name}.cpp)

@@ -63,7 +63,7 @@ TEST_P(ClaimTest, AsFound) {
   } else {
     const std::size_t n = dexrot::props::case_count();
     for (std::size_t c = 0; c < n; ++c) {
-      PrngSource src(0x5eed0000 + c);
+      PrngSource src = dexrot::props::case_source(claim.label(), c);
       tally.add(run_case(claim, src));
     }
     EXPECT_GT(tally.hypothesis, 0u) << "vacuous: no case met the hypothesis";
@@ -98,6 +98,33 @@ std::vector<const Claim*> claim_ptrs() {
   std::vector<const Claim*> out;
   for (const auto& c : all_claims()) out.push_back(&c);
   return out;
+}
+
+// The registry is the one place a reading's status and headline live; its
+// invariants hold, and a broken copy of it is refused.
+TEST(Registry, OneHeadlinePerIdAndUniqueLabels) {
+  const auto& all = all_claims();
+  EXPECT_NO_THROW(check_registry(all));
+  std::set<std::string> ids;
+  for (const auto& c : all) ids.insert(c.id);
+  EXPECT_EQ(headlines().size(), ids.size());
+  std::size_t failing = 0;
+  for (const auto& c : all) {
+    EXPECT_FALSE(c.group.empty()) << c.label();
+    failing += c.found == Found::fails;
+  }
+  EXPECT_EQ(failing_labels().size(), failing);
+  auto twice = all;
+  twice.push_back(all.front());
+  EXPECT_THROW(check_registry(twice), std::logic_error);
+  auto headless = all;
+  for (auto& c : headless)
+    if (c.id == "L2.circle") c.headline.clear();
+  EXPECT_THROW(check_registry(headless), std::logic_error);
+  auto two_heads = all;
+  for (auto& c : two_heads)
+    if (c.id == "L1.printed_u") c.headline = "both";
+  EXPECT_THROW(check_registry(two_heads), std::logic_error);
 }
 
 INSTANTIATE_TEST_SUITE_P(Spec2, ClaimTest, testing::ValuesIn(claim_ptrs()), test_name);

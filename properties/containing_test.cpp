@@ -235,7 +235,7 @@ TEST(ContainingProps, SoundCompleteAndMinimal) {
 
 TEST(ContainingProps, BackendsAgree) {
   for (std::size_t c = 0; c < dexrot::props::case_count(); ++c) {
-    PrngSource src(c);
+    PrngSource src = dexrot::props::case_source("ContainingProps.BackendsAgree", c);
     nlohmann::json q = {{"op", "containing_triangles"}, {"polygon", io::to_json(gen_polygon(src))}};
     nlohmann::json a = io::answer(q);
     q["backend"] = "cpp";

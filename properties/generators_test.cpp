@@ -64,7 +64,7 @@ TEST(Generators, TrianglesHaveTheRequestedAngles) {
     for (AngleKind b : kinds) {
       if (a != AngleKind::acute && b != AngleKind::acute) continue;
       for (std::size_t c = 0; c < dexrot::props::case_count(); ++c) {
-        PrngSource src(c);
+        PrngSource src = dexrot::props::case_source("Generators.TrianglesHaveTheRequestedAngles", c);
         auto t = gen_triangle(src, a, b);
         ASSERT_TRUE(cgal_strictly_convex_ccw(t));
         EXPECT_EQ(angle_kind(t[2], t[0], t[1]), a);
@@ -73,7 +73,7 @@ TEST(Generators, TrianglesHaveTheRequestedAngles) {
     }
   std::size_t obtuse_c = 0;
   for (std::size_t c = 0; c < dexrot::props::case_count(); ++c) {
-    PrngSource src(c);
+    PrngSource src = dexrot::props::case_source("Generators.TrianglesObtuseC", c);
     auto t = gen_triangle(src, AngleKind::acute, AngleKind::acute, AngleKind::obtuse);
     obtuse_c += angle_kind(t[1], t[2], t[0]) == AngleKind::obtuse;
   }
@@ -91,7 +91,7 @@ TEST(Generators, ChoiceZeroIsTheSimplestInstance) {
 
 TEST(Generators, EdgeChoicesAreDistinctAndNotParallel) {
   for (std::size_t c = 0; c < dexrot::props::case_count(); ++c) {
-    PrngSource src(c);
+    PrngSource src = dexrot::props::case_source("Generators.EdgeChoices", c);
     ConvexPolygon<Q> poly(gen_polygon(src));
     EdgeChoice e = gen_edges(src, poly);
     EXPECT_NE(e.i, e.j);

@@ -10,7 +10,9 @@
 
 namespace dexrot::props {
 
-/// Cases per deterministic loop: $DEXROT_CASES, default 200 (keeps ctest fast).
+/// Cases per property: $DEXROT_CASES, default 200 (keeps ctest fast). The one
+/// place it is read: RapidCheck's max_success (rc_main.cpp) and every
+/// deterministic loop use it.
 inline std::size_t case_count() {
   const char* v = std::getenv("DEXROT_CASES");
   if (v && *v) {
@@ -18,6 +20,12 @@ inline std::size_t case_count() {
     if (n > 0) return static_cast<std::size_t>(n);
   }
   return 200;
+}
+
+/// The source of case `index` of the stream `name` (a claim label or a test
+/// name), seeded as `dexrot verify` seeds its cases (support::case_seed).
+inline support::PrngSource case_source(std::string_view name, std::size_t index, std::uint64_t seed = 0x5eed) {
+  return support::PrngSource(support::case_seed(seed, name, index));
 }
 
 /// A shrinkable choice vector for a ReplaySource (RapidCheck shrinks it

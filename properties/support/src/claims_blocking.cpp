@@ -728,37 +728,49 @@ std::vector<Claim> blocking_claims() {
   c.push_back({"D1.regions", "definition1",
                "r1, r2, r3 satisfy Definition 1's perpendicularity, lie on their edges, and r2 is maximal", "regions",
                E::holds, regions_query, check_regions, {"clipped"}});
+  c.back().headline = "the definition";
   c.push_back({"D2.distances", "definition2",
                "Delta_{r1,r2}, Delta_{r2,r3} are the closed ranges of dist(V, e_i), dist(V, e_k) over r2", "regions",
                E::holds, regions_query, check_distances});
+  c.back().headline = "the definition";
   c.push_back({"D1.acute_exists", "ordered_some_k",
                "'r1, r2, r3 exist if e_i, e_j is acute': for every ordered pair (i, j) whose wedge is acute, some k "
                "gives regions for (i, j, k)",
                "decide", E::to_find_out, acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::ordered_some_k); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"D1.acute_exists", "ordered_every_k", "as ordered_some_k, for every k", "decide", E::to_find_out,
                acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::ordered_every_k); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"D1.acute_exists", "unordered_some_k",
                "for every acute pair {i, j}, some k gives regions for (i, j, k) or (j, i, k)", "decide", E::to_find_out,
                acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::unordered_some_k); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"D1.acute_exists", "corner_some_k",
                "for every acute corner of the polygon (adjacent edges e_i, e_j), some k gives regions for (i, j, k) or "
                "(j, i, k)",
                "decide", E::to_find_out, acute_query, [](const json& q) { return check_acute_exists(q, AcuteReading::corner_some_k); }});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the most charitable: 'e_i, e_j is acute' as an acute corner of the polygon, either order, some "
+      "third edge";
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "compressive_reactions",
                "'blocked, i.e. f_3 can no longer cause motion by pushing': at every blocked configuration the push is "
                "resisted by the two fixed frictionless fingers with compressive forces",
                "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q); },
                {"compressive"}});
+  c.back().found = Found::fails;
+  c.back().headline = "frictionless fingers only push (SPEC 1: a finger pushes along the inward normal)";
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "iff_containing_triangle",
                "corrected: a blocked configuration of (i, j, k) resists the push with compressive forces iff the lines "
                "e_i, e_j, e_k bound a triangle containing the polygon",
                "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q, true); },
                {"containing triple", "not a containing triple"}});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "push_moves_before",
                "'before them, the push moves the body': along the tracking motion from a start with |PQ| in Delta to "
@@ -767,26 +779,31 @@ std::vector<Claim> blocking_claims() {
                "reach", E::to_find_out, l4_query,
                [](const json& q) { return check_push_motion(q, PushReading::moves_before); },
                {"monotone past the block"}});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "push_further_no_motion",
                "'f_3 can no longer cause motion by pushing', kinematically: at the block the pusher's place on its "
                "edge turns, so advancing the pusher further cannot continue the motion",
                "reach", E::to_find_out, l4_query,
                [](const json& q) { return check_push_motion(q, PushReading::further_no_motion); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocking", "printed_literal",
                "A acute, P, Q, tracking strictly inside: clockwise with |PQ| < h_B, or counterclockwise with |PQ| < h_C, "
                "reaches a blocked configuration before a contact leaves",
                "reach", E::fails, [](Source& s) { return l3_query(s, L3Reading::printed_literal); },
                [](const json& q) { return check_l3(q, L3Reading::printed_literal); }});
+  c.back().found = Found::fails;
   c.push_back({"L3.blocking", "towards_target",
                "A acute, P, Q, tracking strictly inside, moving in the sense that brings G to P (Q): |PQ| < h_B (h_C) "
                "implies G reaches P (Q) before a contact leaves",
                "reach", E::fails, [](Source& s) { return l3_query(s, L3Reading::towards_target); },
                [](const json& q) { return check_l3(q, L3Reading::towards_target); }, {"target P", "target Q"}});
+  c.back().found = Found::fails;
   c.push_back({"L3.blocking", "towards_target_acute", "towards_target, for triangles with three acute angles",
                "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::towards_target_acute); },
                [](const json& q) { return check_l3(q, L3Reading::towards_target_acute); }, {"target P", "target Q"}});
+  c.back().found = Found::fails;
   c.push_back({"L3.blocking", "acute_any_blocked",
                "acute triangle, moving in the sense that brings G to P (Q) with |PQ| < h_B (h_C): the body reaches a "
                "blocked configuration (at either finger) before a contact leaves",
@@ -797,11 +814,16 @@ std::vector<Claim> blocking_claims() {
                "P (Q) with |PQ| < h_B (h_C): the body reaches a blocked configuration before a contact leaves",
                "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::towards_any_blocked); },
                [](const json& q) { return check_l3(q, L3Reading::towards_any_blocked); }, {"target P", "target Q"}});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the printed hypothesis (only A acute), the sense that brings G to the target, the printed "
+      "conclusion (some blocked configuration)";
   c.push_back({"L3.blocking", "first_blocked",
                "as towards_target, where the target configuration is the first blocked configuration of the motion: "
                "no contact leaves before it",
                "reach", E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::first_blocked); },
                [](const json& q) { return check_l3(q, L3Reading::first_blocked); }, {"target P", "target Q"}});
+  c.back().found = Found::fails;
   c.push_back({"L3.blocking", "first_blocked_acute", "first_blocked, for triangles with three acute angles", "reach",
                E::to_find_out, [](Source& s) { return l3_query(s, L3Reading::first_blocked_acute); },
                [](const json& q) { return check_l3(q, L3Reading::first_blocked_acute); }, {"target P", "target Q"}});
@@ -809,9 +831,12 @@ std::vector<Claim> blocking_claims() {
                "|PQ| in Delta_{r1,r2}, contacts on their edges, moving in the sense that brings G to Q: G reaches Q "
                "before a contact leaves",
                "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, false); }});
+  c.back().found = Found::fails;
   c.push_back({"L4.reach", "any_blocked",
                "as towards_Q, but reaching either blocked configuration (G at Q or at P) before a contact leaves counts",
                "reach", E::to_find_out, l4_query, [](const json& q) { return check_l4(q, true); }});
+  c.back().found = Found::fails;
+  c.back().headline = "the printed conclusion: 'reaches a blocking configuration', any of the two";
   for (auto& x : c)
     if (x.id == "L3.blocking" || x.id == "L4.reach") x.assesses_degeneracy = true;
   c.push_back({"L5.chain", "towards_next",
@@ -823,17 +848,24 @@ std::vector<Claim> blocking_claims() {
                "as printed: from the blocked configuration of (i,j,k) with |VW| in Delta_Omega, fixing V, W and "
                "pushing on e_l reaches the blocked configuration of (j,k,l) (a pusher start off e_l fails)",
                "reach", E::to_find_out, l5_query, [](const json& q) { return check_l5(q, true); }});
+  c.back().found = Found::fails;
+  c.back().headline = "the printed hypotheses only (the pusher's start on e_l is not among them)";
   c.back().assesses_degeneracy = true;
   c.push_back({"T.step_angle", "sector_angle",
                "a step from blocked to blocked turns the body by the angle at X of the sector holding the polygon",
                "reach", E::holds, l5_query, check_step_angle});
+  c.back().headline = "the derived statement (SPEC)";
   c.push_back({"T.n_bound", "ccw_first_rule",
                "iterating Lemma 5 (choice: first qualifying l counterclockwise after k) repeats a triple within n "
                "iterations",
                "decide", E::to_find_out, decide_query, [](const json& q) { return check_n_bound(q, BoundReading::iterations); }});
+  c.back().found = Found::fails;
   c.push_back({"T.n_bound", "cycle_length",
                "the cycle that the choice-rule iteration enters has at most n triples", "decide", E::to_find_out,
                decide_query, [](const json& q) { return check_n_bound(q, BoundReading::cycle_length); }});
+  c.back().headline =
+      "the iteration may start anywhere, so on the cycle it enters; the pre-period is the start's "
+      "choice";
   for (auto& x : c)
     if (x.id == "T.n_bound") x.assesses_degeneracy = true;
   return c;

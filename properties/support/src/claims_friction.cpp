@@ -268,11 +268,13 @@ std::vector<Claim> friction_claims() {
                "inside both friction cones (Nguyen), as the exact wrench test decides",
                "force_closure", E::holds, two_finger_query, check_two_finger,
                {"force closure", "not force closure", "mu at its boundary"}});
+  c.back().headline = "Nguyen's criterion as stated, each finger with its own mu";
   c.push_back({"F.monotone", "critical_switch",
                "force closure is monotone in a shared mu and switches exactly at the computed mu* (closure iff mu > "
                "mu*, or mu = mu* and closure there; never at a positive mu*)",
                "critical_friction", E::holds, shared_mu_query, check_monotone,
                {"mu* none", "mu* rational > 0", "mu* algebraic"}});
+  c.back().headline = "the only reading: monotone in mu, switching at the exact mu*";
   c.push_back({"grip.force_closure", "with_friction",
                "the three-finger grip (P, Q, tracking finger at the foot M of G; concurrent force lines) with one "
                "shared mu is force closure for every mu > mu* (a finite mu* exists) and for no mu < mu*",
@@ -284,6 +286,7 @@ std::vector<Claim> friction_claims() {
                "and the frictional core test and mu* agree with it",
                "force_closure", E::holds, zero_mu_query, check_frictionless_limit,
                {"force closure", "not force closure"}});
+  c.back().headline = "the only reading (SPEC 2e: mu = 0 is today's contact)";
   return c;
 }
 

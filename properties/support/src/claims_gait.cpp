@@ -316,13 +316,16 @@ std::vector<Claim> gait_claims() {
                "equilibrium and reaches the requested angle",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::robust_acute); },
                [](const json& q) { return check_gait(q, GaitReading::robust_acute); }, {"more than 3 steps"}});
+  c.back().found = Found::fails;
   c.push_back({"A.four_finger_gait", "robust_any", "robust_acute for any triangle", "gait", E::to_find_out,
                [](Source& s) { return gait_query(s, GaitReading::robust_any); },
                [](const json& q) { return check_gait(q, GaitReading::robust_any); }, {"not acute"}});
+  c.back().found = Found::fails;
   c.push_back({"A.four_finger_gait", "exact_acute",
                "acute triangle: with precalculated slip the last step stops part way and the total is exactly the request",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::exact_acute); },
                [](const json& q) { return check_gait(q, GaitReading::exact_acute); }, {"more than 3 steps"}});
+  c.back().found = Found::fails;
   c.push_back({"A.four_finger_gait", "non_robust_acute",
                "the paper's non-robust algorithm (precalculated slip, fingers reassigned at every event: a block or a "
                "contact about to slide off), acute triangle, any equilibrium start: reaches exactly the requested angle "
@@ -334,6 +337,11 @@ std::vector<Claim> gait_claims() {
   c.push_back({"A.four_finger_gait", "non_robust_any", "non_robust_acute for any triangle", "gait", E::to_find_out,
                [](Source& s) { return gait_query(s, GaitReading::slip_any); },
                [](const json& q) { return check_gait(q, GaitReading::slip_any); }, {"not acute"}});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the algorithm of section 2.2 as printed (steps 1-4: precalculated slip, fingers reassigned at "
+      "every block or contact about to slide off) on the triangle it is given; the robust version "
+      "needs lemma 3's condition, so its readings are variants";
   for (auto& x : c) x.assesses_degeneracy = true;
   c.push_back({"A.four_finger_gait", "failure_explained",
                "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "
@@ -345,6 +353,10 @@ std::vector<Claim> gait_claims() {
                "containing triangle (its survival sets), the gait along the triangle's cycle of edges runs 100 steps "
                "on the polygon",
                "gait", E::to_find_out, polygon_gait_query, check_polygon_gait});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the triangle algorithm's own safe starts (its survival sets), carried to the polygon by its "
+      "containing triangle";
   c.back().assesses_degeneracy = true;
   return c;
 }

@@ -350,14 +350,20 @@ std::vector<Claim> lemma_claims() {
   std::vector<Claim> c;
   c.push_back({"L1.unique_motion", "lemma1", "for every rational rotation exactly one translation keeps P on line e_i and Q on line e_j",
                "motion", E::holds, motion_query, check_unique_motion});
+  c.back().headline = "the only reading";
   c.push_back({"L1.concyclic", "lemma1", "X, P, G, Q lie on one circle and XG is a diameter", "motion", E::holds,
                motion_query, check_concyclic, {"contact at X"}});
+  c.back().headline = "the only reading";
   c.push_back({"L1.printed_u", "printed_R",
                "the printed u with the printed matrix R = [[cos, sin], [-sin, cos]] keeps the contacts", "motion", E::fails,
                motion_query, [](const json& q) { return check_printed_u(q, PrintedReading::printed_matrix); }});
+  c.back().found = Found::fails;
   c.push_back({"L1.printed_u", "ccw_R",
                "the printed u with the counterclockwise R of SPEC 1 keeps the contacts", "motion", E::fails, motion_query,
                [](const json& q) { return check_printed_u(q, PrintedReading::spec_rotation); }});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the printed formula with SPEC's counterclockwise rotation; with the printed matrix it fails too";
   c.push_back({"L1.printed_u", "corrected",
                "corrected u = det(Rq1,q1)/det(q1,q2) Rq2 + det(Rq2,q2)/det(q2,q1) Rq1 keeps the contacts (and is the core's u)",
                "motion", E::holds, motion_query, [](const json& q) { return check_printed_u(q, PrintedReading::corrected); },
@@ -366,40 +372,53 @@ std::vector<Claim> lemma_claims() {
     if (x.id == "L1.printed_u") x.assesses_degeneracy = true;
   c.push_back({"C1.1.instant_centre", "dual_numbers", "the exact velocity (d/dt) of the body point at G is zero", "motion",
                E::holds, motion_query, check_instant_centre, {"X != G"}});
+  c.back().headline = "the only reading";
   c.push_back({"L2.circle", "lemma2",
                "D is the same point at every pose, on circle(X,P,G,Q), and |DM|^2 = dist(X, line e_k)^2", "track", E::holds,
                track_query, check_lemma2, {"t != t2"}});
+  c.back().headline = "the only reading";
   c.push_back({"C2.1.direction", "left_seen_from_G",
                "clockwise iff the pusher is left of the perpendicular from G, seen from G towards the edge", "track",
                E::to_find_out, pusher_query, [](const json& q) { return check_direction(q, DirectionReading::from_G); },
                {"G inside", "G outside"}});
+  c.back().found = Found::fails;
   c.push_back({"C2.1.direction", "left_seen_from_edge",
                "clockwise iff the pusher is left of the perpendicular from G, seen from the edge towards G", "track",
                E::to_find_out, pusher_query, [](const json& q) { return check_direction(q, DirectionReading::from_edge); },
                {"G inside", "G outside"}});
+  c.back().found = Found::fails;
   c.push_back({"C2.1.direction", "left_facing_push",
                "clockwise iff the pusher is left of the perpendicular from G, seen facing along the pusher's force "
                "(from the edge into the body)",
                "track", E::to_find_out, pusher_query,
                [](const json& q) { return check_direction(q, DirectionReading::facing_push); }, {"G inside", "G outside"}});
+  c.back().headline =
+      "'left' seen facing along the pusher's force: the one reading that does not depend on where G "
+      "lies";
   c.push_back({"C2.1.direction", "corrected",
                "counterclockwise iff the pusher is ahead of M along the edge (s_C > s_M), wherever G is", "track", E::holds,
                pusher_query, [](const json& q) { return check_direction(q, DirectionReading::corrected); },
                {"G inside", "G outside"}});
   c.push_back({"C2.1.rest_iff_concurrent", "torque", "the pusher's torque about G is zero iff the three force lines are concurrent",
                "track", E::holds, pusher_query, check_rest, {"concurrent", "not concurrent"}});
+  c.back().headline = "the only reading";
   c.push_back({"grip.force_closure", "printed_three_finger_grip",
                "the three-finger equilibrium grip (P, Q, tracking finger at M) is force closure", "track", E::fails,
                [](Source& s) { return grip_query(s, "track", true); }, check_three_finger_grip_printed});
+  c.back().found = Found::fails;
   c.push_back({"grip.force_closure", "force_only_triangle",
                "the paper's definition read with forces only: the three-finger grip of a triangle can exert an "
                "arbitrary force (its three contact forces positively span the plane)",
                "track", E::to_find_out, [](Source& s) { return grip_query(s, "track", true); },
                [](const json& q) { return check_three_finger_grip_forces(q, true); }, {"triangle"}});
+  c.back().headline =
+      "section 1.1 defines force closure as exerting an arbitrary force, and section 2.1 grips a "
+      "triangle";
   c.push_back({"grip.force_closure", "force_only_polygon",
                "forces only, on any polygon: the three contact forces of the grip positively span the plane", "track",
                E::to_find_out, [](Source& s) { return grip_query(s, "track", true); },
                [](const json& q) { return check_three_finger_grip_forces(q, false); }});
+  c.back().found = Found::fails;
   c.push_back({"grip.force_closure", "k3_never", "no 3 frictionless contacts are force closure (certificate checked)",
                "force_closure", E::holds, [](Source& s) { return contacts_query(s, 3); }, check_three_never, {"rank 3"}});
   c.push_back({"grip.force_closure", "k4_sometimes",

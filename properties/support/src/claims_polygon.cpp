@@ -275,6 +275,8 @@ std::vector<Claim> polygon_claims() {
                "every convex polygon except rectangles has three edge lines bounding a triangle that contains it",
                "containing_triangles", E::fails, containing_query, check_printed,
                {"triangle", "trapezoid", "other quadrilateral", "n >= 5"}});
+  c.back().found = Found::fails;
+  c.back().headline = "the printed sentence, 'minimal' read as inclusion-minimal (automatic)";
   c.push_back({"S2.3.containing_triangle", "corrected",
                "a convex polygon has three edge lines bounding a triangle that contains it iff it is not a parallelogram",
                "containing_triangles", E::holds, containing_query, check_corrected,
@@ -285,6 +287,7 @@ std::vector<Claim> polygon_claims() {
                "containing_triangles", E::to_find_out, corner_cut_query,
                [](const json& q) { return check_more_edges(q, true); },
                {"parallelogram (not rectangle)", "rectangle", "triangle", "n >= 5"}});
+  c.back().found = Found::fails;
   c.push_back({"S2.3.containing_triangle", "more_edges_not_fewer",
                "cutting one corner off a convex polygon never decreases the number of (inclusion-)minimal containing "
                "edge-triangles (every edge-triangle of the polygon is one of the cut polygon)",
@@ -296,10 +299,12 @@ std::vector<Claim> polygon_claims() {
                "increases their number",
                "containing_triangles", E::to_find_out, corner_cut_query,
                [](const json& q) { return check_more_edges(q, true, true); }, {"n >= 5"}});
+  c.back().found = Found::fails;
   c.push_back({"S2.3.containing_triangle", "least_area_not_fewer",
                "'minimal' read as least area: cutting one corner never decreases their number", "containing_triangles",
                E::to_find_out, corner_cut_query, [](const json& q) { return check_more_edges(q, false, true); },
                {"n >= 5"}});
+  c.back().found = Found::fails;
   for (auto& x : c) x.assesses_degeneracy = true;
   return c;
 }

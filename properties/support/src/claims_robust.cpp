@@ -467,20 +467,27 @@ std::vector<Claim> robust_claims() {
                "the exact step map (|XV'| = |XV|, X the corner of e_j, e_k) and its five validity conditions agree "
                "with the event simulation: valid iff the push blocks at the finger on e_k, at the predicted point",
                "reach", E::holds, step_query, check_step_map, {"valid", "invalid: lands_in_r2", "invalid: pusher_start"}});
+  c.back().headline = "the derived statement (SPEC 2c)";
   c.push_back({"T.theorem", "printed",
                "a cycle of Lemma 5 links (Delta_Omega holding a positive distance) implies robust rotation: W_inf "
                "holds an interval of positive length",
                "robust", E::to_find_out, robust_query, [](const json& q) { return check_theorem(q, TheoremReading::printed); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"T.theorem", "printed_nonempty", "a cycle of Lemma 5 links implies W_inf non-empty (rotation by any "
                "angle from some exact start)",
                "robust", E::to_find_out, robust_query,
                [](const json& q) { return check_theorem(q, TheoremReading::printed_nonempty); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"T.theorem", "chain",
                "the fairest reading: a start from which Lemma 5's conditions hold with the actual distances at every "
                "iteration until the triple repeats implies robust rotation",
                "robust", E::to_find_out, robust_query, [](const json& q) { return check_theorem(q, TheoremReading::chain); }});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "'possible to iterate the conditions in lemma 5 until there is a repetition', with the actual "
+      "finger distances";
   c.back().assesses_degeneracy = true;
   c.push_back({"T.theorem", "converse", "robust rotation implies a cycle of Lemma 5 links", "robust", E::to_find_out,
                robust_query, [](const json& q) { return check_theorem(q, TheoremReading::converse); }});
@@ -492,21 +499,25 @@ std::vector<Claim> robust_claims() {
                "robust iff some simple cycle of valid Lemma 5 steps has an invariant interval of positive length: its "
                "lap map is the identity on a domain of positive length, or a reflection centred inside its domain",
                "robust", E::to_find_out, robust_query, check_corrected, {"robust", "not robust"}});
+  c.back().headline = "dexrot's corrected statement";
   c.back().assesses_degeneracy = true;
   c.push_back({"T.n_bound", "actual_chain",
                "from W_inf, the chain taking the first valid step (l counterclockwise after k) into W_inf repeats a "
                "triple within n iterations",
                "robust", E::to_find_out, robust_query, [](const json& q) { return check_n_bound_actual(q, false); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.push_back({"T.n_bound", "actual_cycle_length",
                "the cycle that chain (first valid step into W_inf) enters has at most n triples", "robust",
                E::to_find_out, robust_query, [](const json& q) { return check_n_bound_actual(q, true); }});
+  c.back().found = Found::fails;
   c.back().assesses_degeneracy = true;
   c.back().case_factor = 10;  // about 1 failure in 1700 cases
   c.push_back({"T.gait_agrees", "model",
                "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
                "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",
                "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
+  c.back().headline = "the mechanics against the model";
   c.push_back({"A.finger_bound", "three_finger_revolves",
                "a three-finger rotation of a triangle by more than 2 pi (each finger keeps its edge) winds some finger "
                "about the body by at least 2 pi",
@@ -516,6 +527,8 @@ std::vector<Claim> robust_claims() {
                "along the four-finger gait from a safe start the fingers' plane positions stay in a bounded set (the "
                "body's plane pose after one period of the gait is not a nonzero translation)",
                "robust", E::to_find_out, gait_model_query, check_finger_bound});
+  c.back().found = Found::fails;
+  c.back().headline = "'to bound the finger motions, we use a four finger hand', on the gait's own safe starts";
   c.back().assesses_degeneracy = true;
   return c;
 }

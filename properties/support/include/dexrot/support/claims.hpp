@@ -37,6 +37,12 @@ struct Outcome {
 enum class Expectation { holds, fails, to_find_out };
 const char* expectation_name(Expectation e);
 
+/// What this suite established for a reading (proofs/MODEL.md explains each):
+/// `fails` means a counterexample exists and is in the corpus. claims_test,
+/// the corpus replay, the fuzz harnesses (holding readings only), verify and
+/// the README table all read it from the registry entry.
+enum class Found { holds, fails };
+
 struct Claim {
   std::string id;       ///< SPEC 2 claim ID, e.g. "L1.printed_u"
   std::string reading;  ///< short slug of the reading, e.g. "printed_R"
@@ -53,25 +59,34 @@ struct Claim {
   /// verify runs this many times its case count for this reading (rare
   /// failures: the corpus must find them deterministically).
   std::size_t case_factor = 1;
+  /// The suite's established verdict (set beside the entry in its group file).
+  Found found = Found::holds;
+  /// Non-empty for the headline reading of its ID: its fairest reading (SPEC
+  /// 2b: the most charitable reading consistent with the text) and why it is
+  /// the fairest. Exactly one reading per ID has one (all_claims() checks);
+  /// every other reading is a variant. proofs/MODEL.md section 15.
+  std::string headline = {};
+  /// The registry group (claims_<group>.cpp), filled in by all_claims().
+  std::string group = {};
 
   std::string label() const { return id + " [" + reading + "]"; }
 };
 
-/// Every claim, in SPEC 2 order.
+/// Every claim, in SPEC 2 order: the one registry. Throws std::logic_error
+/// when it is inconsistent (a label twice, an ID without exactly one headline).
 const std::vector<Claim>& all_claims();
 
-/// What the suite established for a reading (proofs/MODEL.md explains each):
-/// true when it fails (a counterexample exists and is in the corpus). The one
-/// list of failing readings: claims_test, the corpus replay and the fuzz
-/// harnesses read it.
+/// The registry's invariants (all_claims() runs it): labels unique, exactly
+/// one headline reading per ID. Throws std::logic_error naming the fault.
+void check_registry(const std::vector<Claim>& all);
+
+/// claim.found == Found::fails.
 bool found_failing(const Claim& claim);
-/// The labels of every reading found failing.
+/// The labels of every reading found failing (derived from the registry).
 const std::vector<std::string>& failing_labels();
 
-/// The headline reading of each claim ID: its fairest reading (SPEC 2b: the
-/// most charitable reading consistent with the text), with why it is the
-/// fairest. Every other reading of the ID is a variant. proofs/MODEL.md
-/// section 15 explains each choice.
+/// The headline reading of each claim ID, in registry order (derived from the
+/// entries' `headline`).
 struct Headline {
   std::string label;  ///< "ID [reading]"
   std::string why;
