@@ -272,7 +272,9 @@ std::string answer_problem(const json& a) {
     c.need("reached", is_bool, "a boolean");
     c.need("total", is_angle, "an angle");
     c.need("steps", is_array, "an array");
-    if (c.problem.empty()) c.expect(a["reached"].get<bool>() || a.contains("reason"), "not reached, and no reason");
+    if (c.problem.empty())
+      c.expect(a["reached"].get<bool>() || (a.contains("reason") && a.contains("stop") && a["stop"].is_string()),
+               "not reached, and no stop code and reason");
   } else if (op == "containing_triangles") {
     c.need("triangles", is_array, "an array");
     c.need("count", is_count, "a count");

@@ -83,23 +83,15 @@ template <class FT>
 json decide_op(const json& query) {
   limit_vertices(query, "decide", max_decide_vertices);
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
-  RegionGraph<FT> graph(poly);
-  auto cycle = graph.find_cycle();
-  json out = {{"robust", !cycle.empty()}, {"cycle", json::array()}, {"triples", graph.nodes().size()},
-              {"n", poly.size()}};
-  for (const auto& t : cycle) out["cycle"].push_back(triple_json(t));
-  std::size_t max_iterations = 0;
-  for (const auto& [t, r] : graph.nodes()) {
-    auto w = graph.walk(t);
-    if (!w.repeated) continue;
-    max_iterations = std::max(max_iterations, w.iterations);
-    if (!out.contains("walk")) {
-      json chain = json::array();
-      for (const auto& x : w.chain) chain.push_back(triple_json(x));
-      out["walk"] = {{"chain", chain}, {"repeated", w.repeated}, {"iterations", w.iterations}};
-    }
+  const Decision<FT> d = decide(RegionGraph<FT>(poly));
+  json out = {{"robust", d.robust}, {"cycle", json::array()}, {"triples", d.triples}, {"n", poly.size()},
+              {"max_iterations", d.max_iterations}};
+  for (const auto& t : d.cycle) out["cycle"].push_back(triple_json(t));
+  if (const auto& w = d.first_repeating_walk) {
+    json chain = json::array();
+    for (const auto& x : w->chain) chain.push_back(triple_json(x));
+    out["walk"] = {{"chain", chain}, {"repeated", w->repeated}, {"iterations", w->iterations}};
   }
-  out["max_iterations"] = max_iterations;
   return out;
 }
 

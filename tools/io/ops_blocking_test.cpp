@@ -1227,6 +1227,7 @@ TEST(Gait, StopsAndSaysWhy) {
   EXPECT_EQ(a["reached"], false);
   EXPECT_EQ(a["steps"].size(), 3u);
   EXPECT_NE(a["reason"].get<std::string>().find("step limit"), std::string::npos) << a["reason"];
+  EXPECT_EQ(a["stop"], "step_limit");
   expect_valid_gait(q, a);
   // irrational blocked pose (|PQ|^2 = 97/16 is not a square): one step, no end_contacts
   q = query(R"({"op":"gait","polygon":[[0,0],[4,0],[0,3]],"edges":[0,1,2],"P":["3/2",0],"Q":[1,"9/4"],"angle":{"t":"1"}})");
@@ -1236,12 +1237,15 @@ TEST(Gait, StopsAndSaysWhy) {
   ASSERT_EQ(a["steps"].size(), 1u);
   EXPECT_FALSE(a["steps"][0].contains("end_contacts"));
   EXPECT_NE(a["reason"].get<std::string>().find("irrational"), std::string::npos) << a["reason"];
+  EXPECT_EQ(a["stop"], "irrational");
   expect_valid_gait(q, a);
-  // blocked_i first: G reaches the first fixed finger
+  // G reaches the first fixed finger as R leaves: a tie that includes blocked_i
+  // (the typed stop code says so; the words name both events)
   q = query(R"({"op":"gait","polygon":[[0,0],[4,0],[0,3]],"edges":[0,1,2],"P":[1,0],"Q":[1,"9/4"],"angle":{"t":"1"}})");
   a = ask(q);
   EXPECT_EQ(a["reached"], false);
   EXPECT_NE(a["reason"].get<std::string>().find("blocked_i"), std::string::npos) << a["reason"];
+  EXPECT_EQ(a["stop"], "tie");
   EXPECT_FALSE(a["steps"][0].contains("rotation"));
   // a contact leaves: contact named
   q = query(R"({"op":"gait","polygon":[[0,0],[4,0],[0,3]],"edges":[0,1,2],"P":["1/2",0],"Q":["1/2","21/8"],"angle":{"t":"1"}})");
@@ -1255,6 +1259,7 @@ TEST(Gait, StopsAndSaysWhy) {
   EXPECT_EQ(a["reached"], false);
   EXPECT_EQ(a["steps"].size(), 0u);
   EXPECT_NE(a["reason"].get<std::string>().find("off its edge"), std::string::npos) << a["reason"];
+  EXPECT_EQ(a["stop"], "pusher_off_edge");
   // a zero request is reached at once
   q = query(gait_1415);
   q["angle"] = {{"z", {1, 0}}};
@@ -1375,6 +1380,7 @@ TEST(Gait, ParallelFixedEdgesInALaterStep) {
   EXPECT_EQ(three["steps"][0], two["steps"][0]);
   EXPECT_EQ(three["steps"][1], two["steps"][1]);
   EXPECT_NE(three["reason"].get<std::string>().find("parallel"), std::string::npos) << three["reason"];
+  EXPECT_EQ(three["stop"], "parallel_fixed");
   expect_valid_gait(query(text), three);
 }
 

@@ -117,7 +117,10 @@ json gait_op(const json& query) {
   }
   json out = {{"sense", r.sense == Sense::ccw ? "ccw" : "cw"}, {"reached", r.reached}, {"total", to_json(r.total)},
               {"steps", steps}};
-  if (!r.reached) out["reason"] = r.reason;
+  if (!r.reached) {
+    out["stop"] = stop_name(r.stop);
+    out["reason"] = r.reason;
+  }
   return out;
 }
 

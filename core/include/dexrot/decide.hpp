@@ -13,7 +13,7 @@
 // The theorem: "a polygon can be rotated robustly if it is possible to iterate
 // the conditions in lemma 5 until there is a repetition of the edges". Read
 // exactly: the link graph has a cycle (then the iteration can go on forever).
-// decide() answers that and returns a cycle as certificate.
+// decide() answers that and returns a cycle as certificate (a Decision).
 //
 // The iteration itself needs a choice rule when several l qualify. Ours:
 // the first qualifying l in counterclockwise order after k (k+1, k+2, ...
@@ -153,5 +153,32 @@ class RegionGraph {
   std::vector<std::vector<bool>> parallel_;
   std::map<EdgeTriple, BlockingRegions<FT>> regions_;
 };
+
+/// The theorem's decision on one polygon (oracle op `decide`, draw, claims):
+/// its printed hypothesis (a cycle of Lemma 5 links), the certificate, and
+/// the choice rule's iteration over every start.
+template <class FT>
+struct Decision {
+  bool robust = false;                ///< the link graph has a cycle
+  std::vector<EdgeTriple> cycle;      ///< one cycle (empty when not robust)
+  std::size_t triples = 0;            ///< nodes: triples whose blocking regions exist
+  std::size_t max_iterations = 0;     ///< over the starts whose walk repeats
+  std::optional<typename RegionGraph<FT>::Walk> first_repeating_walk;  ///< in node order
+};
+
+template <class FT>
+Decision<FT> decide(const RegionGraph<FT>& graph) {
+  Decision<FT> d;
+  d.cycle = graph.find_cycle();
+  d.robust = !d.cycle.empty();
+  d.triples = graph.nodes().size();
+  for (const auto& [t, r] : graph.nodes()) {
+    auto w = graph.walk(t);
+    if (!w.repeated) continue;
+    d.max_iterations = std::max(d.max_iterations, w.iterations);
+    if (!d.first_repeating_walk) d.first_repeating_walk = std::move(w);
+  }
+  return d;
+}
 
 }  // namespace dexrot

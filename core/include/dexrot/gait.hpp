@@ -75,13 +75,45 @@ struct GaitStep {
   std::optional<std::array<Point2<FT>, 3>> end_contacts;
 };
 
+/// Why a gait run stopped before reaching the request (typed; `reason` adds
+/// the detail in words). Oracle: the answer's "stop" field (stop_name).
+enum class GaitStop {
+  none,             ///< reached the request
+  fingers_meet,     ///< after a hand-over the two fixed fingers meet at a vertex
+  step_limit,       ///< max_steps steps without reaching the request
+  parallel_fixed,   ///< the fixed edges are parallel (no grip centre)
+  pusher_off_edge,  ///< the pusher's contact (the foot of G) is off its edge
+  stuck,            ///< slip mode: three consecutive steps cannot move
+  leaves,           ///< robust/exact: a contact leaves its edge before the block
+  tie,              ///< robust/exact: several events at once, G not at the second fixed finger
+  blocked_i,        ///< robust/exact: G reaches the first fixed finger instead
+  irrational,       ///< robust/exact: the blocked configuration is irrational
+};
+
+constexpr const char* stop_name(GaitStop s) {
+  switch (s) {
+    case GaitStop::none: return "none";
+    case GaitStop::fingers_meet: return "fingers_meet";
+    case GaitStop::step_limit: return "step_limit";
+    case GaitStop::parallel_fixed: return "parallel_fixed";
+    case GaitStop::pusher_off_edge: return "pusher_off_edge";
+    case GaitStop::stuck: return "stuck";
+    case GaitStop::leaves: return "leaves";
+    case GaitStop::tie: return "tie";
+    case GaitStop::blocked_i: return "blocked_i";
+    case GaitStop::irrational: return "irrational";
+  }
+  return "?";
+}
+
 template <class FT>
 struct GaitResult {
   Sense sense = Sense::ccw;
   std::vector<GaitStep<FT>> steps;
   AngleValue<FT> total;
   bool reached = false;
-  std::string reason;  ///< why the gait stopped before reaching the request ("" if reached)
+  GaitStop stop = GaitStop::none;  ///< why the gait stopped before reaching the request
+  std::string reason;  ///< the same in words, with the step ("" if reached)
 };
 
 namespace detail {
@@ -161,16 +193,19 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     Q = Rb;
     free_finger = (free_finger + 1) % 4;
     if (P != Q) return true;
+    out.stop = GaitStop::fingers_meet;
     out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
     return false;
   };
   for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
     if (s == max_steps) {
+      out.stop = GaitStop::step_limit;
       out.reason = "step limit of " + std::to_string(max_steps) + " reached";
       return out;
     }
     const std::size_t a = edges[0], b = edges[1], c = edges[2];
     if (s > 0 && poly.edges_parallel(a, b)) {
+      out.stop = GaitStop::parallel_fixed;
       out.reason = "step " + std::to_string(s) + ": the fixed edges e_" + std::to_string(a) + " and e_" +
                    std::to_string(b) + " are parallel (no grip centre)";
       return out;
@@ -184,6 +219,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     TrackingState<FT> st0 = tracking_state(g, c, start);
     step.pusher = {(free_finger + 3) % 4, c, st0.M};
     if (sign_of(st0.s_M) < 0 || sign_of(FT(st0.s_M - 1)) > 0) {
+      out.stop = GaitStop::pusher_off_edge;
       out.reason = "step " + std::to_string(s) + ": the pusher's contact (the foot of G on e_" + std::to_string(c) +
                    ") is off its edge";
       return out;
@@ -249,6 +285,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
       out.steps.push_back(step);
       stalled = moved ? 0 : stalled + 1;
       if (stalled == 3) {
+        out.stop = GaitStop::stuck;
         out.reason = "step " + std::to_string(s) + ": stuck, three consecutive steps cannot move (a contact at an "
                      "end of its edge would leave at once)";
         return out;
@@ -265,6 +302,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     }
     if (!reaches(ev, EventKind::blocked_j)) {
       out.steps.push_back(step);
+      out.stop = ev.kind == EventKind::leaves ? GaitStop::leaves : ev.kind == EventKind::tie ? GaitStop::tie : GaitStop::blocked_i;
       out.reason = "step " + std::to_string(s) + ": " +
                    (ev.kind == EventKind::leaves
                         ? "contact " + std::string(contact_name(ev.contact)) + " leaves its edge before the body is blocked"
@@ -285,6 +323,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     }
     if (!end) {
       out.steps.push_back(step);
+      out.stop = GaitStop::irrational;
       out.reason = "step " + std::to_string(s) +
                    ": the blocked configuration has irrational body coordinates (|z|^2 is not a rational square)";
       return out;

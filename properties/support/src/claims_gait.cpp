@@ -9,6 +9,7 @@
 
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
+#include "dexrot/gait.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/containing.hpp"
 #include "dexrot/survival.hpp"
@@ -162,7 +163,7 @@ Outcome check_gait(const json& q, GaitReading reading) {
     answer = io::answer(probe);
     auto at_limit = [](const json& a) {
       return !a.contains("error") && !a.at("reached").get<bool>() &&
-             a.at("reason").get<std::string>().find("step limit") != std::string::npos;
+             a.at("stop") == stop_name(GaitStop::step_limit);
     };
     if (at_limit(answer)) {
       if (steps_vanish(answer.at("steps")))
@@ -299,8 +300,9 @@ Outcome check_polygon_gait(const json& q) {
     json answer = io::answer(q);
     if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
     const std::string reason = answer.value("reason", "");
-    o = met(reason.rfind("step limit", 0) == 0, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});
-    o.tags.push_back(reason.rfind("step limit", 0) == 0 ? "100 steps" : "dies");
+    const bool at_limit = answer.value("stop", "") == stop_name(GaitStop::step_limit);
+    o = met(at_limit, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});
+    o.tags.push_back(at_limit ? "100 steps" : "dies");
   }
   mark_degeneracies(o, polygon_degeneracies(poly));
   return o;

@@ -311,7 +311,7 @@ Outcome check_gait_agrees(const json& q) {
     w["start"] = ss.sigma.text(d.g.basis());
     w["steps"] = r.steps.size();
     w["reason"] = r.reason;
-    Outcome o = met(r.steps.size() == 100 && r.reason.rfind("step limit", 0) == 0, w);
+    Outcome o = met(r.steps.size() == 100 && r.stop == GaitStop::step_limit, w);
     o.tags.push_back("survives 100 steps");
     return o;
   }
@@ -335,7 +335,7 @@ Outcome check_gait_agrees(const json& q) {
   GaitResult<Q> r = gait_from(d.g, a, s, edge_sequence(d.g, a, links), d.g.links()[links.front()].rotation.sense, m + 1);
   std::size_t blocked = 0;
   for (const auto& st : r.steps) blocked += reaches(st.event, EventKind::blocked_j) ? 1 : 0;
-  const bool failed_last = !r.reached && r.reason.rfind("step limit", 0) != 0 && blocked == m;
+  const bool failed_last = !r.reached && r.stop != GaitStop::step_limit && blocked == m;
   w["start"] = x0.text(d.g.basis());
   w["level"] = m;
   w["gait_steps"] = r.steps.size();
