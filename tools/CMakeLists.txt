@@ -13,6 +13,10 @@ if(DEXROT_BUILD_TOOLS)
   target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
   add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
   target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::support)
+  # verify's shard reports name the build; merge refuses shards of another one.
+  target_compile_definitions(dexrot PRIVATE DEXROT_VERSION="${PROJECT_VERSION}")
+  find_package(Threads REQUIRED)
+  target_link_libraries(dexrot PRIVATE Threads::Threads)
   install(TARGETS dexrot)
 endif()
 

@@ -8,6 +8,8 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace dexrot::tool {
 
@@ -49,6 +51,17 @@ CLI::Validator plain_decimal_validator(std::uint64_t min, std::uint64_t max) {
       std::to_string(min) + ".." + std::to_string(max), "plain decimal");
 }
 
+/// "K/N" with plain decimals 1 <= K <= N <= max_shards: {{K, N}, ""}, else {{0, 0}, why}.
+std::pair<std::pair<std::size_t, std::size_t>, std::string> shard_of(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  std::optional<std::uint64_t> n =
+      slash == std::string::npos ? std::nullopt : plain_decimal(text.substr(slash + 1), 1, max_shards);
+  std::optional<std::uint64_t> k = n ? plain_decimal(text.substr(0, slash), 1, *n) : std::nullopt;
+  if (!k) return {{0, 0}, "expected K/N, two plain decimal integers with 1 <= K <= N <= " + std::to_string(max_shards) +
+                              " (e.g. 1/4), got '" + text + "'"};
+  return {{static_cast<std::size_t>(*k), static_cast<std::size_t>(*n)}, ""};
+}
+
 }  // namespace
 
 Command parse_command_line(const std::vector<std::string>& args, const char* env_cases) {
@@ -83,6 +96,33 @@ Command parse_command_line(const std::vector<std::string>& args, const char* env
   verify->add_option("--only", vo.only, "only claims whose label contains this text, e.g. 'L1.printed_u'");
   bool quiet = false;
   verify->add_flag("-q,--quiet", quiet, "no progress on stderr");
+  verify->add_option("-j,--jobs", vo.jobs,
+                     "threads, 1 to " + std::to_string(max_jobs) +
+                         " (default: every core); the table, report and corpus are the same whatever it is")
+      ->transform(plain_decimal_validator(1, max_jobs));
+  std::string shard_text;
+  verify->add_option("--shard", shard_text,
+                     "K/N: run only the cases whose index % N == K - 1 (of every reading) and write the shard report "
+                     "DIR/shard-K-of-N.json (--report DIR) instead of the report; `dexrot merge` joins the N shard "
+                     "reports into the report (and corpus) of the whole run")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string { return shard_of(text).second; }, "K/N", "shard"));
+
+  MergeOptions& mo = cmd.merge;
+  auto* merge = app.add_subcommand(
+      "merge",
+      "Join the shard reports of `dexrot verify --shard K/N` (every K of 1..N, same seed, cases, --only and build)\n"
+      "into exactly the table, report and corpus of the single run: the first failures of each reading (by case\n"
+      "index, over all shards) are shrunk here. Shards that do not fit together are refused (exit code 2).\n"
+      "Example: dexrot merge out/shard-*-of-4.json --write-corpus corpus/counterexamples --report report");
+  merge->add_option("SHARDS", mo.shard_files, "shard reports (DIR/shard-K-of-N.json)")->required();
+  merge->add_option("--report", mo.report_dir, "directory for report.md and report.json ('' to skip)");
+  merge->add_option("--write-corpus", mo.corpus_dir, "shrink the first counterexample of each failing claim into DIR");
+  merge->add_option("-j,--jobs", mo.jobs, "threads for shrinking, 1 to " + std::to_string(max_jobs) +
+                                              " (default: every core)")
+      ->transform(plain_decimal_validator(1, max_jobs));
+  bool merge_quiet = false;
+  merge->add_flag("-q,--quiet", merge_quiet, "no progress on stderr");
 
   auto* list = app.add_subcommand("claims", "List the claims with their readings and statements.");
 
@@ -129,6 +169,10 @@ Command parse_command_line(const std::vector<std::string>& args, const char* env
       vo.cases = static_cast<std::size_t>(*n);
     }
     vo.progress = !quiet;
+    if (!shard_text.empty()) std::tie(vo.shard, vo.shards) = shard_of(shard_text).first;
+  } else if (*merge) {
+    cmd.kind = Command::Kind::merge;
+    mo.progress = !merge_quiet;
   } else if (*draw) {
     cmd.kind = Command::Kind::draw;
   } else if (*list) {

@@ -11,12 +11,13 @@
 namespace dexrot::tool {
 
 struct Command {
-  enum class Kind { oracle, verify, claims, draw, exit };
+  enum class Kind { oracle, verify, merge, claims, draw, exit };
   Kind kind = Kind::exit;
   int exit_code = 0;        ///< for Kind::exit: CLI11's code (0 after --help, nonzero on a bad command line)
   std::string message;      ///< for Kind::exit: what to print (help, or the error), and where
   bool message_to_stderr = false;
   VerifyOptions verify;     ///< for Kind::verify (cases in 1..max_verify_cases, progress = !--quiet)
+  MergeOptions merge;       ///< for Kind::merge
   std::string draw_in, draw_out;  ///< for Kind::draw
 };
 

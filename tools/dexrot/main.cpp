@@ -1,4 +1,4 @@
-// dexrot - command line front end: the oracle, the claim verifier, the drawings.
+// dexrot - command line front end: the oracle, the claim verifier (and its shard merge), the drawings.
 #include "cli.hpp"
 #include "draw.hpp"
 #include "verify.hpp"
@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd.kind == Kind::verify) return dexrot::tool::run_verify(cmd.verify);
+  if (cmd.kind == Kind::merge) return dexrot::tool::run_merge(cmd.merge);
   if (cmd.kind == Kind::draw) {
     std::optional<std::string> text = read_input(draw_in, "dexrot draw");
     if (!text) return 2;

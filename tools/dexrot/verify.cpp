@@ -1,3 +1,22 @@
+// verify.cpp - `dexrot verify` and `dexrot merge` (verify.hpp).
+//
+// Determinism (issue 10, "verify on all cores", "past one machine"): case c of
+// a reading is seeded by support::case_seed(seed, label, c) alone, so it is the
+// same case whichever thread, shard or machine runs it. What the cases give is
+// joined by Part::absorb, which is commutative: tallies add, and the failures
+// kept for shrinking are the first kShrinkStarts *by case index*. So -j N,
+// --shard K/N + merge and a single -j 1 run give the same rows, hence the same
+// table, report and corpus, byte for byte. Wall times, the one thing that
+// differs, go to timing.json only.
+//
+// Thread safety of what the cases run (checked for issue 10): the claim
+// registry, the headlines and the failing list are function-local `static
+// const` (initialised once, thread-safe since C++11, never written after);
+// the oracle's op registry is a function-local static behind a mutex; the
+// work budget (io/budget.cpp) is pure; RootSpan's `mutable` refinement cache
+// is per object and objects are per case; GMP/MPFR keep no shared mutable
+// state; claims use CGAL's Simple_cartesian over mpq (no filter, no static
+// cache). RapidCheck is not linked into dexrot (only into the property suites).
 #include "verify.hpp"
 
 #include "draw.hpp"
@@ -6,18 +25,30 @@
 #include "dexrot/support/claims.hpp"
 #include "dexrot/support/shrink.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <chrono>
-#include <optional>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <system_error>
+#include <thread>
 #include <fcntl.h>
 #include <unistd.h>
+
+#ifndef DEXROT_VERSION
+#define DEXROT_VERSION "unknown"
+#endif
 
 namespace dexrot::tool {
 
@@ -27,14 +58,151 @@ using support::Outcome;
 
 namespace {
 
+constexpr std::size_t kShrinkStarts = 8;  ///< failures shrunk per reading (the first ones by case index)
+constexpr std::size_t kChunk = 16;        ///< cases per task on the thread pool
+constexpr const char* kShardFormat = "dexrot verify shard report 1";
+
+/// A failing case: its index and the choices it drew.
+struct Found {
+  std::size_t index = 0;
+  support::Choices choices;
+};
+
+/// Appends `more` to `into` and keeps the first kShrinkStarts by case index.
+void keep_first(std::vector<Found>& into, std::vector<Found>&& more) {
+  for (auto& f : more) into.push_back(std::move(f));
+  std::sort(into.begin(), into.end(), [](const Found& a, const Found& b) { return a.index < b.index; });
+  if (into.size() > kShrinkStarts) into.resize(kShrinkStarts);
+}
+
+/// What some of the cases of one reading gave (a chunk, a shard, or all).
+struct Part {
+  support::Tally tally;
+  std::vector<Found> failures, clean_failures;  ///< the first kShrinkStarts by case index
+  std::size_t errors = 0;                       ///< cases whose generator or check threw
+  std::size_t first_error_case = 0;             ///< the lowest such case (when errors > 0)
+  std::string first_error;
+  double seconds = 0;  ///< work time (summed over threads; timing.json only)
+
+  /// Joins another part of the same reading (disjoint cases): commutative.
+  void absorb(Part&& o) {
+    tally.cases += o.tally.cases;
+    tally.hypothesis += o.tally.hypothesis;
+    tally.failures += o.tally.failures;
+    tally.nondegenerate_failures += o.tally.nondegenerate_failures;
+    for (const auto& [t, n] : o.tally.tags) tally.tags[t] += n;
+    keep_first(failures, std::move(o.failures));
+    keep_first(clean_failures, std::move(o.clean_failures));
+    if (o.errors && (!errors || o.first_error_case < first_error_case)) {
+      first_error_case = o.first_error_case;
+      first_error = std::move(o.first_error);
+    }
+    errors += o.errors;
+    seconds += o.seconds;
+  }
+};
+
+/// Runs cases begin, begin + stride, ... (< end) of `claim`. A case that
+/// throws is counted as an error and the others still run, so the result does
+/// not depend on which cases ran together.
+Part run_cases(const Claim& claim, std::uint64_t seed, std::size_t begin, std::size_t end, std::size_t stride) {
+  Part p;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string label = claim.label();
+  for (std::size_t c = begin; c < end; c += stride) {
+    support::PrngSource src(support::case_seed(seed, label, c));
+    try {
+      Outcome o = support::run_case(claim, src);
+      p.tally.add(o);
+      if (o.hypothesis && !o.holds) {
+        if (p.failures.size() < kShrinkStarts) p.failures.push_back({c, src.drawn()});
+        if (o.degeneracies.empty() && p.clean_failures.size() < kShrinkStarts)
+          p.clean_failures.push_back({c, src.drawn()});
+      }
+    } catch (const std::exception& e) {
+      if (p.errors++ == 0) {
+        p.first_error_case = c;
+        p.first_error = e.what();
+      }
+    }
+  }
+  p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return p;
+}
+
+/// Runs task(0), task(1), ... on `jobs` threads, taken in order as threads
+/// free up. An exception escaping a task stops the rest and is rethrown.
+void parallel_for(std::size_t n, unsigned jobs, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        task(i);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next.store(n);
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(jobs, n);
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+unsigned resolve_jobs(unsigned jobs) {
+  if (jobs) return jobs;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw ? hw : 1;
+}
+
+/// stderr for N threads: whole lines under one lock; on a terminal, one
+/// status line that updates in place under the finished lines.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
+  ~Progress() { clear(); }
+  void line(const std::string& text) {
+    if (!enabled_) return;
+    std::lock_guard lock(mutex_);
+    std::cerr << (tty_ && !status_.empty() ? "\r\033[K" : "") << text << "\n";
+    if (tty_ && !status_.empty()) std::cerr << status_;
+    std::cerr << std::flush;
+  }
+  void status(const std::string& text) {
+    if (!enabled_ || !tty_) return;
+    std::lock_guard lock(mutex_);
+    status_ = text;
+    std::cerr << "\r\033[K" << status_ << std::flush;
+  }
+  void clear() {
+    if (!enabled_ || !tty_) return;
+    std::lock_guard lock(mutex_);
+    if (!status_.empty()) std::cerr << "\r\033[K" << std::flush;
+    status_.clear();
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::mutex mutex_;
+  std::string status_;
+};
+
 struct Row {
   const Claim* claim = nullptr;
-  support::Tally tally;
+  Part part;
   std::string verdict;
   std::string counterexample;  ///< corpus path, when written
   std::string nondegenerate;   ///< corpus path of the minimal non-degenerate witness, when written
   std::string error;
-  double seconds = 0;
 };
 
 /// True iff the case replayed from `choices` meets the hypothesis and fails
@@ -49,8 +217,6 @@ bool fails_on(const Claim& claim, const support::Choices& choices, bool nondegen
   }
 }
 
-constexpr std::size_t kShrinkStarts = 8;
-
 /// The size of a case: the length of its oracle query, then its choices.
 std::pair<std::size_t, support::Choices> case_size(const Claim& claim, const support::Choices& choices) {
   support::ReplaySource src(choices);
@@ -58,10 +224,10 @@ std::pair<std::size_t, support::Choices> case_size(const Claim& claim, const sup
 }
 
 /// Shrinks each recorded failure and keeps the smallest (deterministic).
-std::pair<support::Choices, std::size_t> smallest_counterexample(
-    const Claim& claim, const std::vector<std::pair<support::Choices, std::size_t>>& failures, bool nondegenerate) {
+std::pair<support::Choices, std::size_t> smallest_counterexample(const Claim& claim, const std::vector<Found>& failures,
+                                                                 bool nondegenerate) {
   std::optional<std::pair<support::Choices, std::size_t>> best;
-  for (const auto& [choices, index] : failures) {
+  for (const auto& [index, choices] : failures) {
     support::Choices shrunk = support::shrink_choices(
         choices, [&](const support::Choices& ch) { return fails_on(claim, ch, nondegenerate); });
     if (!best || case_size(claim, shrunk) < case_size(claim, best->first)) best = {shrunk, index};
@@ -99,7 +265,7 @@ json corpus_entry(const Claim& claim, const support::Choices& choices, std::uint
 }
 
 /// Writes `text` to `path`, creating its directory; false after a message on stderr.
-bool write_file(const std::filesystem::path& path, const std::string& text) {
+bool write_file(const std::filesystem::path& path, const std::string& text, const char* who = "dexrot verify") {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (!ec) {
@@ -108,11 +274,9 @@ bool write_file(const std::filesystem::path& path, const std::string& text) {
     out.close();
     if (out) return true;
   }
-  std::cerr << "dexrot verify: cannot write " << path.string() << (ec ? ": " + ec.message() : std::string()) << "\n";
+  std::cerr << who << ": cannot write " << path.string() << (ec ? ": " + ec.message() : std::string()) << "\n";
   return false;
 }
-
-bool write_json(const std::filesystem::path& path, const json& j) { return write_file(path, j.dump(2) + '\n'); }
 
 /// "" when `dir` is (now) a directory dexrot can create files in; else why not.
 std::string unusable_directory(const std::string& dir) {
@@ -143,88 +307,133 @@ std::string nondegenerate_text(const Claim& claim, const support::Tally& t) {
   return std::to_string(t.nondegenerate_failures);
 }
 
-}  // namespace
-
-int run_verify(const VerifyOptions& opts) {
-  std::vector<Row> rows;
-  const auto& claims = support::all_claims();
+/// The readings --only selects, in SPEC 2 order.
+std::vector<const Claim*> select_claims(const std::string& only) {
   std::vector<const Claim*> selected;
-  for (const auto& c : claims)
-    if (opts.only.empty() || c.label().find(opts.only) != std::string::npos) selected.push_back(&c);
-  if (selected.empty()) {
-    std::cerr << "dexrot verify: no claim matches --only '" << opts.only << "'\n";
-    return 2;
+  for (const auto& c : support::all_claims())
+    if (only.empty() || c.label().find(only) != std::string::npos) selected.push_back(&c);
+  return selected;
+}
+
+/// A hash of what the cases of `selected` depend on besides the seed: each
+/// reading's definition and the query its generator draws for case 0. Shards
+/// and the merge must agree on it (the merge shrinks with its own claims).
+std::string claims_fingerprint(const std::vector<const Claim*>& selected, std::uint64_t seed) {
+  std::string text;
+  for (const Claim* c : selected) {
+    text += c->label() + '\n' + c->statement + '\n' + c->op + '\n' + support::expectation_name(c->expected) + '\n' +
+            std::to_string(c->case_factor) + (c->assesses_degeneracy ? " degeneracy\n" : "\n");
+    for (const auto& t : c->required_tags) text += "requires " + t + '\n';
+    support::PrngSource src(support::case_seed(seed, c->label(), 0));
+    try {
+      text += c->generate(src).dump() + '\n';
+    } catch (const std::exception& e) {
+      text += std::string("throws ") + e.what() + '\n';
+    }
   }
-  // The output directories are checked before the work: the work can take hours.
-  auto usable = [](const char* option, const std::string& dir) {
+  std::ostringstream hex;
+  hex << std::hex << std::setw(16) << std::setfill('0') << support::fnv1a(text);
+  return hex.str();
+}
+
+/// Clears the corpus files of `selected` (regeneration rewrites them from scratch); false after a message.
+bool clear_corpus(const std::string& corpus_dir, const std::vector<const Claim*>& selected, const char* who) {
+  for (const Claim* c : selected)
+    for (const char* suffix : {".json", ".nondegenerate.json"}) {
+      auto path = std::filesystem::path(corpus_dir) / c->id / (slug(c->reading) + suffix);
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
+      if (ec) {
+        std::cerr << who << ": cannot remove " << path.string() << ": " << ec.message() << "\n";
+        return false;
+      }
+    }
+  return true;
+}
+
+/// Checks the output directories before any work; false after a message.
+bool usable_dirs(const std::string& report_dir, const std::string& corpus_dir, const char* who) {
+  auto usable = [who](const char* option, const std::string& dir) {
     std::string why = dir.empty() ? std::string() : unusable_directory(dir);
-    if (!why.empty()) std::cerr << "dexrot verify: cannot use " << option << " '" << dir << "': " << why << "\n";
+    if (!why.empty()) std::cerr << who << ": cannot use " << option << " '" << dir << "': " << why << "\n";
     return why.empty();
   };
-  if (!usable("--report", opts.report_dir) || !usable("--write-corpus", opts.corpus_dir)) return 2;
+  return usable("--report", report_dir) && usable("--write-corpus", corpus_dir);
+}
+
+std::string reading_line(std::size_t n, std::size_t total, const Claim& claim, const std::string& verdict,
+                         const Part& p) {
+  return "[" + std::to_string(n + 1) + "/" + std::to_string(total) + "] " + claim.label() + ": " + verdict + " (" +
+         std::to_string(p.tally.hypothesis) + "/" + std::to_string(p.tally.cases) + " met the hypothesis, " +
+         fixed(p.seconds, 1) + " s)";
+}
+
+std::string row_verdict(const Claim& claim, const Part& p) { return p.errors ? "error" : p.tally.verdict(claim); }
+
+std::string row_error(const Part& p) {
+  if (!p.errors) return "";
+  return "case " + std::to_string(p.first_error_case) + ": " + p.first_error +
+         (p.errors > 1 ? " (and " + std::to_string(p.errors - 1) + " more cases)" : "");
+}
+
+struct Finish {
+  std::uint64_t seed = 0;
+  std::size_t cases = 0;
+  std::string report_dir, corpus_dir;
+  unsigned jobs = 1;
+  bool progress = true;
+  const char* who = "dexrot verify";
+  json timing;  ///< what timing.json says besides the readings
+};
+
+/// From the rows (every case tallied): shrink and write the corpus, print the
+/// table, write report.md, report.json and timing.json. Returns the exit code.
+int finish(std::vector<Row>& rows, const Finish& f) {
+  const auto start = std::chrono::steady_clock::now();
   bool write_failed = false;
-  if (!opts.corpus_dir.empty()) {  // regeneration rewrites the claim folders from scratch
-    for (const Claim* c : selected)
-      for (const char* suffix : {".json", ".nondegenerate.json"}) {
-        auto path = std::filesystem::path(opts.corpus_dir) / c->id / (slug(c->reading) + suffix);
-        std::error_code ec;
-        std::filesystem::remove(path, ec);
-        if (ec) {
-          std::cerr << "dexrot verify: cannot remove " << path.string() << ": " << ec.message() << "\n";
-          return 2;
-        }
-      }
-  }
-  const bool tty = isatty(fileno(stderr));
-  for (std::size_t n = 0; n < selected.size(); ++n) {
-    const Claim& claim = *selected[n];
-    Row row;
-    row.claim = &claim;
-    auto start = std::chrono::steady_clock::now();
-    // The first few failures; each is shrunk and the smallest result is kept.
-    std::vector<std::pair<support::Choices, std::size_t>> failures, clean_failures;
-    const std::size_t cases = opts.cases * claim.case_factor;
-    for (std::size_t c = 0; c < cases; ++c) {
-      support::PrngSource src(support::case_seed(opts.seed, claim.label(), c));
-      try {
-        Outcome o = support::run_case(claim, src);
-        row.tally.add(o);
-        if (o.hypothesis && !o.holds && failures.size() < kShrinkStarts) failures.emplace_back(src.drawn(), c);
-        if (o.hypothesis && !o.holds && o.degeneracies.empty() && clean_failures.size() < kShrinkStarts)
-          clean_failures.emplace_back(src.drawn(), c);
-      } catch (const std::exception& e) {
-        row.error = std::string("case ") + std::to_string(c) + ": " + e.what();
-        break;
-      }
-      if (opts.progress && tty && (c % 25 == 0 || c + 1 == cases))
-        std::cerr << "\r[" << n + 1 << "/" << selected.size() << "] " << claim.label() << "  " << c + 1 << "/"
-                  << cases << "   " << std::flush;
-    }
-    row.verdict = row.error.empty() ? row.tally.verdict(claim) : "error";
-    if (!failures.empty() && !opts.corpus_dir.empty()) {
-      auto [minimal, index] = smallest_counterexample(claim, failures, false);
-      auto path = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".json");
+  // Shrinking, one reading per task; the files are written below in reading order.
+  struct Shrunk {
+    std::optional<json> entry, clean_entry;
+  };
+  std::vector<Shrunk> shrunk(rows.size());
+  if (!f.corpus_dir.empty()) {
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (!rows[i].part.failures.empty()) todo.push_back(i);
+    Progress progress(f.progress);
+    std::mutex m;
+    std::size_t done = 0;
+    progress.status("shrinking 0/" + std::to_string(todo.size()) + " failing readings");
+    parallel_for(todo.size(), f.jobs, [&](std::size_t t) {
+      const Row& row = rows[todo[t]];
+      const Claim& claim = *row.claim;
+      Shrunk s;
+      auto [minimal, index] = smallest_counterexample(claim, row.part.failures, false);
       Outcome written;
-      if (write_json(path, corpus_entry(claim, minimal, opts.seed, opts.cases, index, &written)))
-        row.counterexample = path.string();
-      else
-        write_failed = true;
+      s.entry = corpus_entry(claim, minimal, f.seed, f.cases, index, &written);
       // The minimal witness is degenerate: keep the minimal non-degenerate one beside it.
-      if (claim.assesses_degeneracy && !written.degeneracies.empty() && !clean_failures.empty()) {
-        auto [clean, clean_index] = smallest_counterexample(claim, clean_failures, true);
-        auto cpath = std::filesystem::path(opts.corpus_dir) / claim.id / (slug(claim.reading) + ".nondegenerate.json");
-        if (write_json(cpath, corpus_entry(claim, clean, opts.seed, opts.cases, clean_index)))
-          row.nondegenerate = cpath.string();
-        else
-          write_failed = true;
+      if (claim.assesses_degeneracy && !written.degeneracies.empty() && !row.part.clean_failures.empty()) {
+        auto [clean, clean_index] = smallest_counterexample(claim, row.part.clean_failures, true);
+        s.clean_entry = corpus_entry(claim, clean, f.seed, f.cases, clean_index);
       }
+      shrunk[todo[t]] = std::move(s);
+      std::lock_guard lock(m);
+      progress.status("shrinking " + std::to_string(++done) + "/" + std::to_string(todo.size()) + " failing readings");
+    });
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Row& row = rows[i];
+    if (shrunk[i].entry) {
+      auto path = std::filesystem::path(f.corpus_dir) / row.claim->id / (slug(row.claim->reading) + ".json");
+      if (write_file(path, shrunk[i].entry->dump(2) + '\n', f.who)) row.counterexample = path.string();
+      else write_failed = true;
     }
-    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (opts.progress)
-      std::cerr << (tty ? "\r" : "") << "[" << n + 1 << "/" << selected.size() << "] " << claim.label() << ": "
-                << row.verdict << " (" << row.tally.hypothesis << "/" << row.tally.cases << " met the hypothesis, "
-                << fixed(row.seconds, 1) << " s)" << std::string(tty ? 10 : 0, ' ') << "\n";
-    rows.push_back(std::move(row));
+    if (shrunk[i].clean_entry) {
+      auto path =
+          std::filesystem::path(f.corpus_dir) / row.claim->id / (slug(row.claim->reading) + ".nondegenerate.json");
+      if (write_file(path, shrunk[i].clean_entry->dump(2) + '\n', f.who)) row.nondegenerate = path.string();
+      else write_failed = true;
+    }
   }
 
   // The headline table: one row per claim ID, its fairest reading first.
@@ -238,9 +447,9 @@ int run_verify(const VerifyOptions& opts) {
     if (!main) continue;
     std::string verdict = main->verdict;
     if (main->verdict == "fails")
-      verdict = !main->claim->assesses_degeneracy        ? "fails (degeneracy not assessed)"
-                : main->tally.nondegenerate_failures > 0 ? "fails (non-degenerate witness)"
-                                                         : "fails only in degenerate cases";
+      verdict = !main->claim->assesses_degeneracy             ? "fails (degeneracy not assessed)"
+                : main->part.tally.nondegenerate_failures > 0 ? "fails (non-degenerate witness)"
+                                                              : "fails only in degenerate cases";
     std::string variants;
     for (const auto& r : rows)
       if (r.claim->id == main->claim->id && &r != main)
@@ -256,39 +465,41 @@ int run_verify(const VerifyOptions& opts) {
   md << "| claim | reading | expected | cases | hypothesis met | result | non-degenerate failures | sub-cases | "
         "counterexample |\n"
      << "|---|---|---|---:|---:|---|---|---|---|\n";
-  json report = {{"seed", opts.seed}, {"cases", opts.cases}, {"claims", json::array()}};
+  json report = {{"seed", f.seed}, {"cases", f.cases}, {"claims", json::array()}};
+  json timing_readings = json::array();
   int exit_code = 0;
   for (const auto& r : rows) {
+    const support::Tally& t = r.part.tally;
     std::string tags;
-    for (const auto& [t, count] : r.tally.tags) tags += (tags.empty() ? "" : ", ") + t + ": " + std::to_string(count);
+    for (const auto& [tag, count] : t.tags) tags += (tags.empty() ? "" : ", ") + tag + ": " + std::to_string(count);
     md << "| " << r.claim->id << " | " << r.claim->reading << " | " << support::expectation_name(r.claim->expected)
-       << " | " << r.tally.cases << " | " << r.tally.hypothesis << " | **" << r.verdict << "**"
-       << (r.tally.failures ? " (" + std::to_string(r.tally.failures) + " failing)" : "") << " | "
-       << nondegenerate_text(*r.claim, r.tally) << " | " << tags << " | "
-       << (r.counterexample.empty() ? (r.tally.failures ? "(not written)" : "-") : r.counterexample)
+       << " | " << t.cases << " | " << t.hypothesis << " | **" << r.verdict << "**"
+       << (t.failures ? " (" + std::to_string(t.failures) + " failing)" : "") << " | "
+       << nondegenerate_text(*r.claim, t) << " | " << tags << " | "
+       << (r.counterexample.empty() ? (t.failures ? "(not written)" : "-") : r.counterexample)
        << (r.nondegenerate.empty() ? "" : "; non-degenerate: " + r.nondegenerate) << " |\n";
-    report["claims"].push_back({{"claim", r.claim->id},
-                                {"reading", r.claim->reading},
-                                {"statement", r.claim->statement},
-                                {"expected", support::expectation_name(r.claim->expected)},
-                                {"cases", r.tally.cases},
-                                {"hypothesis_met", r.tally.hypothesis},
-                                {"failures", r.tally.failures},
-                                {"nondegenerate_failures", r.claim->assesses_degeneracy
-                                                               ? json(r.tally.nondegenerate_failures)
-                                                               : json(nullptr)},
-                                {"nondegenerate_counterexample", r.nondegenerate},
-                                {"result", r.verdict},
-                                {"subcases", r.tally.tags},
-                                {"counterexample", r.counterexample},
-                                {"error", r.error},
-                                {"seconds", r.seconds}});
+    report["claims"].push_back(
+        {{"claim", r.claim->id},
+         {"reading", r.claim->reading},
+         {"statement", r.claim->statement},
+         {"expected", support::expectation_name(r.claim->expected)},
+         {"cases", t.cases},
+         {"hypothesis_met", t.hypothesis},
+         {"failures", t.failures},
+         {"nondegenerate_failures", r.claim->assesses_degeneracy ? json(t.nondegenerate_failures) : json(nullptr)},
+         {"nondegenerate_counterexample", r.nondegenerate},
+         {"result", r.verdict},
+         {"subcases", t.tags},
+         {"counterexample", r.counterexample},
+         {"error", r.error}});
+    timing_readings.push_back({{"reading", r.claim->label()}, {"seconds", r.part.seconds}});
     if (r.verdict == "vacuous" || r.verdict == "error") exit_code = 1;
   }
-  if (!headline_json.empty()) std::cout << "Headline verdicts (the fairest reading of each claim):\n\n" << head.str() << "\nEvery reading:\n\n";
-  std::cout << md.str();
+  if (!headline_json.empty())
+    std::cout << "Headline verdicts (the fairest reading of each claim):\n\n" << head.str() << "\nEvery reading:\n\n";
+  std::cout << md.str() << std::flush;
   report["headline"] = headline_json;
-  if (!opts.report_dir.empty()) {
+  if (!f.report_dir.empty()) {
     // A picture of every counterexample written (dexrot draw).
     std::ostringstream figures;
     for (auto& r : rows) {
@@ -297,7 +508,7 @@ int run_verify(const VerifyOptions& opts) {
       auto rel = std::filesystem::path("figures") / r.claim->id / (slug(r.claim->reading) + ".svg");
       try {
         std::string svg = draw_svg(json::parse(in));
-        if (write_file(std::filesystem::path(opts.report_dir) / rel, svg))
+        if (write_file(std::filesystem::path(f.report_dir) / rel, svg, f.who))
           figures << "- " << r.claim->label() << ": [" << rel.string() << "](" << rel.string() << ")\n";
         else
           write_failed = true;
@@ -307,19 +518,333 @@ int run_verify(const VerifyOptions& opts) {
     }
     if (!figures.str().empty()) md << "\n## Counterexamples, drawn\n\n" << figures.str();
     std::ostringstream report_md;
-    report_md << "# dexrot verify\n\nseed " << opts.seed << ", " << opts.cases << " cases per claim\n\n"
+    report_md << "# dexrot verify\n\nseed " << f.seed << ", " << f.cases << " cases per claim\n\n"
               << "## Headline verdicts (the fairest reading of each claim)\n\n" << head.str() << "\n## Every reading\n\n"
               << md.str();
-    const bool md_ok = write_file(std::filesystem::path(opts.report_dir) / "report.md", report_md.str());
-    const bool json_ok = write_file(std::filesystem::path(opts.report_dir) / "report.json", report.dump(2) + '\n');
-    if (md_ok && json_ok) std::cerr << "report written to " << opts.report_dir << "/report.md and report.json\n";
-    else write_failed = true;
+    // Wall times vary from run to run: they stay out of report.md and report.json (deterministic).
+    json timing = f.timing;
+    timing["finish_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    timing["readings"] = timing_readings;
+    const std::filesystem::path dir(f.report_dir);
+    const bool md_ok = write_file(dir / "report.md", report_md.str(), f.who);
+    const bool json_ok = write_file(dir / "report.json", report.dump(2) + '\n', f.who);
+    const bool timing_ok = write_file(dir / "timing.json", timing.dump(2) + '\n', f.who);
+    if (md_ok && json_ok && timing_ok)
+      std::cerr << "report written to " << f.report_dir << "/report.md and report.json (times: timing.json)\n";
+    else
+      write_failed = true;
   }
   if (write_failed) {
-    std::cerr << "dexrot verify: some files could not be written (see above)\n";
+    std::cerr << f.who << ": some files could not be written (see above)\n";
     return 2;
   }
   return exit_code;
+}
+
+json tally_json(const support::Tally& t) {
+  return {{"cases", t.cases},
+          {"hypothesis", t.hypothesis},
+          {"failures", t.failures},
+          {"nondegenerate_failures", t.nondegenerate_failures},
+          {"tags", t.tags}};
+}
+
+json found_json(const std::vector<Found>& found) {
+  json out = json::array();
+  for (const auto& f : found) out.push_back({{"case", f.index}, {"choices", f.choices}});
+  return out;
+}
+
+/// found_json read back; throws json::exception or std::runtime_error when malformed.
+std::vector<Found> found_of(const json& j) {
+  std::vector<Found> out;
+  for (const auto& f : j) out.push_back({f.at("case").get<std::size_t>(), f.at("choices").get<support::Choices>()});
+  if (out.size() > kShrinkStarts) throw std::runtime_error("more than " + std::to_string(kShrinkStarts) + " failures");
+  return out;
+}
+
+/// A shard report read back (the fields of verify --shard).
+struct Shard {
+  std::string file;
+  json doc;
+  std::size_t k = 0, n = 0;
+};
+
+std::string shard_name(const Shard& s) { return std::to_string(s.k) + "/" + std::to_string(s.n); }
+
+}  // namespace
+
+int run_verify(const VerifyOptions& opts) {
+  const char* who = "dexrot verify";
+  const std::vector<const Claim*> selected = select_claims(opts.only);
+  if (selected.empty()) {
+    std::cerr << who << ": no claim matches --only '" << opts.only << "'\n";
+    return 2;
+  }
+  const bool sharded = opts.shard != 0;
+  if (sharded && (opts.shards == 0 || opts.shard > opts.shards)) {
+    std::cerr << who << ": --shard K/N needs 1 <= K <= N\n";
+    return 2;
+  }
+  if (sharded && opts.report_dir.empty()) {
+    std::cerr << who << ": --shard K/N writes its shard report to --report DIR; give a directory\n";
+    return 2;
+  }
+  if (sharded && !opts.corpus_dir.empty()) {
+    std::cerr << who << ": --write-corpus does not go with --shard: the counterexamples are shrunk when the shards "
+                        "are joined (dexrot merge ... --write-corpus DIR)\n";
+    return 2;
+  }
+  // The output directories are checked before the work: the work can take hours.
+  if (!usable_dirs(opts.report_dir, opts.corpus_dir, who)) return 2;
+  if (!opts.corpus_dir.empty() && !clear_corpus(opts.corpus_dir, selected, who)) return 2;
+
+  const unsigned jobs = resolve_jobs(opts.jobs);
+  const std::size_t first = sharded ? opts.shard - 1 : 0, stride = sharded ? opts.shards : 1;
+  // Tasks: chunks of kChunk of this shard's cases, readings in order.
+  struct Task {
+    std::size_t reading, begin, end;
+  };
+  std::vector<Task> tasks;
+  std::vector<std::size_t> remaining(selected.size(), 0);
+  std::size_t total_cases = 0;
+  for (std::size_t r = 0; r < selected.size(); ++r) {
+    const std::size_t cases = opts.cases * selected[r]->case_factor;
+    for (std::size_t b = first; b < cases; b += kChunk * stride) {
+      const std::size_t e = std::min(cases, b + kChunk * stride);
+      tasks.push_back({r, b, e});
+      ++remaining[r];
+      total_cases += (e - b + stride - 1) / stride;
+    }
+  }
+  std::vector<Part> parts(selected.size());
+  const auto start = std::chrono::steady_clock::now();
+  {
+    Progress progress(opts.progress);
+    std::mutex m;
+    std::size_t cases_done = 0, readings_done = 0;
+    for (std::size_t r = 0; r < selected.size(); ++r)
+      if (!remaining[r]) ++readings_done;
+    parallel_for(tasks.size(), jobs, [&](std::size_t i) {
+      const Task& task = tasks[i];
+      const Claim& claim = *selected[task.reading];
+      Part p = run_cases(claim, opts.seed, task.begin, task.end, stride);
+      std::unique_lock lock(m);
+      cases_done += p.tally.cases + p.errors;
+      parts[task.reading].absorb(std::move(p));
+      const bool reading_done = --remaining[task.reading] == 0;
+      if (reading_done) ++readings_done;
+      const Part snapshot = reading_done ? parts[task.reading] : Part{};
+      const std::string status = "[" + std::to_string(readings_done) + "/" + std::to_string(selected.size()) +
+                                 " readings, " + std::to_string(cases_done) + "/" + std::to_string(total_cases) +
+                                 " cases, " + std::to_string(jobs) + " threads]";
+      lock.unlock();
+      if (reading_done)
+        progress.line(reading_line(task.reading, selected.size(), claim,
+                                   sharded ? "shard " + std::to_string(opts.shard) + "/" + std::to_string(opts.shards)
+                                           : row_verdict(claim, snapshot),
+                                   snapshot));
+      progress.status(status);
+    });
+  }
+  const double case_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (sharded) {
+    json readings = json::array();
+    for (std::size_t r = 0; r < selected.size(); ++r) {
+      const Part& p = parts[r];
+      readings.push_back({{"reading", selected[r]->label()},
+                          {"tally", tally_json(p.tally)},
+                          {"errors", p.errors},
+                          {"first_error", p.errors ? json{{"case", p.first_error_case}, {"message", p.first_error}}
+                                                   : json(nullptr)},
+                          {"failures", found_json(p.failures)},
+                          {"clean_failures", found_json(p.clean_failures)},
+                          {"seconds", p.seconds}});
+    }
+    json shard = {{"format", kShardFormat},
+                  {"dexrot", DEXROT_VERSION},
+                  {"claims_fingerprint", claims_fingerprint(selected, opts.seed)},
+                  {"seed", opts.seed},
+                  {"cases", opts.cases},
+                  {"only", opts.only},
+                  {"shard", opts.shard},
+                  {"shards", opts.shards},
+                  {"jobs", jobs},
+                  {"wall_seconds", case_seconds},
+                  {"readings", readings}};
+    const auto path = std::filesystem::path(opts.report_dir) /
+                      ("shard-" + std::to_string(opts.shard) + "-of-" + std::to_string(opts.shards) + ".json");
+    if (!write_file(path, shard.dump(1) + '\n', who)) return 2;
+    std::cout << "shard " << opts.shard << "/" << opts.shards << ": " << total_cases << " cases of "
+              << selected.size() << " readings in " << fixed(case_seconds, 1) << " s; shard report " << path.string()
+              << "\n(join every shard with: dexrot merge " << opts.report_dir << "/shard-*-of-" << opts.shards
+              << ".json [--write-corpus DIR] [--report DIR])\n";
+    return 0;
+  }
+
+  std::vector<Row> rows(selected.size());
+  for (std::size_t r = 0; r < selected.size(); ++r) {
+    rows[r].claim = selected[r];
+    rows[r].part = std::move(parts[r]);
+    rows[r].verdict = row_verdict(*selected[r], rows[r].part);
+    rows[r].error = row_error(rows[r].part);
+  }
+  Finish f;
+  f.seed = opts.seed;
+  f.cases = opts.cases;
+  f.report_dir = opts.report_dir;
+  f.corpus_dir = opts.corpus_dir;
+  f.jobs = jobs;
+  f.progress = opts.progress;
+  f.who = who;
+  f.timing = {{"jobs", jobs}, {"case_seconds", case_seconds}};
+  return finish(rows, f);
+}
+
+int run_merge(const MergeOptions& opts) {
+  const char* who = "dexrot merge";
+  if (opts.shard_files.empty()) {
+    std::cerr << who << ": give the shard reports to join (files written by dexrot verify --shard K/N)\n";
+    return 2;
+  }
+  // Read every shard report and check that they are the shards of one run.
+  std::vector<Shard> shards;
+  for (const auto& file : opts.shard_files) {
+    Shard s;
+    s.file = file;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      std::cerr << who << ": cannot read " << file << ": " << std::generic_category().message(errno) << "\n";
+      return 2;
+    }
+    try {
+      s.doc = json::parse(in);
+      if (!s.doc.is_object() || s.doc.value("format", std::string()) != kShardFormat)
+        throw std::runtime_error("no \"format\": \"" + std::string(kShardFormat) + "\"");
+      s.k = s.doc.at("shard").get<std::size_t>();
+      s.n = s.doc.at("shards").get<std::size_t>();
+      s.doc.at("seed").get<std::uint64_t>();
+      s.doc.at("cases").get<std::size_t>();
+      s.doc.at("only").get<std::string>();
+      s.doc.at("dexrot").get<std::string>();
+      s.doc.at("claims_fingerprint").get<std::string>();
+      if (s.k < 1 || s.k > s.n) throw std::runtime_error("shard " + shard_name(s) + " is not K/N with 1 <= K <= N");
+    } catch (const std::exception& e) {
+      std::cerr << who << ": " << file << " is not a shard report of dexrot verify --shard K/N (" << e.what() << ")\n";
+      return 2;
+    }
+    shards.push_back(std::move(s));
+  }
+  const Shard& ref = shards.front();
+  for (const Shard& s : shards) {
+    for (const char* field : {"dexrot", "claims_fingerprint", "seed", "cases", "only", "shards"})
+      if (s.doc.at(field) != ref.doc.at(field)) {
+        std::cerr << who << ": " << s.file << " has " << field << " " << s.doc.at(field).dump() << " but " << ref.file
+                  << " has " << ref.doc.at(field).dump()
+                  << ": these are shards of different runs (every shard needs the same dexrot build, --seed, --cases, "
+                     "--only and N)\n";
+        return 2;
+      }
+  }
+  const std::size_t n = ref.n;
+  std::vector<const Shard*> by_k(n + 1, nullptr);
+  for (const Shard& s : shards) {
+    if (by_k[s.k]) {
+      std::cerr << who << ": shard " << shard_name(s) << " is given twice (" << by_k[s.k]->file << " and " << s.file
+                << "): their cases overlap\n";
+      return 2;
+    }
+    by_k[s.k] = &s;
+  }
+  std::string missing;
+  for (std::size_t k = 1; k <= n; ++k)
+    if (!by_k[k]) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+  if (!missing.empty()) {
+    std::cerr << who << ": shard(s) " << missing << " missing: a merge needs every shard 1/" << n << " .. " << n << "/"
+              << n << "\n";
+    return 2;
+  }
+  const std::uint64_t seed = ref.doc.at("seed").get<std::uint64_t>();
+  const std::size_t cases = ref.doc.at("cases").get<std::size_t>();
+  const std::string only = ref.doc.at("only").get<std::string>();
+  const std::vector<const Claim*> selected = select_claims(only);
+  // The merge shrinks with its own claims: they must be the claims the shards ran.
+  const std::string fingerprint = claims_fingerprint(selected, seed);
+  if (ref.doc.at("dexrot") != DEXROT_VERSION || ref.doc.at("claims_fingerprint") != fingerprint) {
+    std::cerr << who << ": the shards were written by dexrot " << ref.doc.at("dexrot").get<std::string>()
+              << " (claims fingerprint " << ref.doc.at("claims_fingerprint").get<std::string>() << "), this is dexrot "
+              << DEXROT_VERSION << " (claims fingerprint " << fingerprint
+              << "): run the shards and the merge with the same build\n";
+    return 2;
+  }
+  std::vector<Part> parts(selected.size());
+  for (const Shard& s : shards) {
+    try {
+      const json& readings = s.doc.at("readings");
+      if (!readings.is_array() || readings.size() != selected.size())
+        throw std::runtime_error("it lists " + std::to_string(readings.is_array() ? readings.size() : 0) +
+                                 " readings, --only '" + only + "' selects " + std::to_string(selected.size()));
+      for (std::size_t r = 0; r < selected.size(); ++r) {
+        const json& j = readings.at(r);
+        if (j.at("reading") != selected[r]->label())
+          throw std::runtime_error("reading " + std::to_string(r + 1) + " is " + j.at("reading").dump() + ", not " +
+                                   selected[r]->label());
+        Part p;
+        const json& t = j.at("tally");
+        p.tally.cases = t.at("cases").get<std::size_t>();
+        p.tally.hypothesis = t.at("hypothesis").get<std::size_t>();
+        p.tally.failures = t.at("failures").get<std::size_t>();
+        p.tally.nondegenerate_failures = t.at("nondegenerate_failures").get<std::size_t>();
+        p.tally.tags = t.at("tags").get<std::map<std::string, std::size_t>>();
+        p.errors = j.at("errors").get<std::size_t>();
+        if (p.errors) {
+          p.first_error_case = j.at("first_error").at("case").get<std::size_t>();
+          p.first_error = j.at("first_error").at("message").get<std::string>();
+        }
+        p.failures = found_of(j.at("failures"));
+        p.clean_failures = found_of(j.at("clean_failures"));
+        p.seconds = j.at("seconds").get<double>();
+        // This shard's share of the reading's cases: every index with index % N == K - 1.
+        const std::size_t all = cases * selected[r]->case_factor;
+        const std::size_t share = all > s.k - 1 ? (all - (s.k - 1) + n - 1) / n : 0;
+        if (p.tally.cases + p.errors != share)
+          throw std::runtime_error(selected[r]->label() + ": " + std::to_string(p.tally.cases + p.errors) +
+                                   " cases, its share is " + std::to_string(share));
+        for (const auto* list : {&p.failures, &p.clean_failures})
+          for (const Found& f : *list)
+            if (f.index >= all || f.index % n != s.k - 1)
+              throw std::runtime_error(selected[r]->label() + ": failure at case " + std::to_string(f.index) +
+                                       " is not a case of shard " + shard_name(s));
+        parts[r].absorb(std::move(p));
+      }
+    } catch (const std::exception& e) {
+      std::cerr << who << ": " << s.file << ": malformed shard report (" << e.what() << ")\n";
+      return 2;
+    }
+  }
+  if (!usable_dirs(opts.report_dir, opts.corpus_dir, who)) return 2;
+  if (!opts.corpus_dir.empty() && !clear_corpus(opts.corpus_dir, selected, who)) return 2;
+  std::vector<Row> rows(selected.size());
+  json shard_times = json::array();
+  for (const Shard& s : shards)
+    shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file}, {"wall_seconds", s.doc.value("wall_seconds", 0.0)}});
+  for (std::size_t r = 0; r < selected.size(); ++r) {
+    rows[r].claim = selected[r];
+    rows[r].part = std::move(parts[r]);
+    rows[r].verdict = row_verdict(*selected[r], rows[r].part);
+    rows[r].error = row_error(rows[r].part);
+  }
+  Finish f;
+  f.seed = seed;
+  f.cases = cases;
+  f.report_dir = opts.report_dir;
+  f.corpus_dir = opts.corpus_dir;
+  f.jobs = resolve_jobs(opts.jobs);
+  f.progress = opts.progress;
+  f.who = who;
+  f.timing = {{"jobs", f.jobs}, {"shards", shard_times}};
+  return finish(rows, f);
 }
 
 }  // namespace dexrot::tool
