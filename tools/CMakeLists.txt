@@ -128,6 +128,62 @@ if(DEXROT_BUILD_TESTS)
                check --write-corpus /proc/dexrot_no_such_dir --report ""
              fi
              exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_unusable_dirs)
+  # Issue 10: verify on every core and on many machines gives one answer. The
+  # corpus paths are relative (same text in every table), each run in its own folder.
+  add_test(NAME verify_jobs_deterministic
+           COMMAND bash -c [=[
+             d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/j1" "$w/j3"
+             (cd "$w/j1" && timeout 300 "$d" verify -n 30 -j 1 -q --report report --write-corpus corpus >table) || exit 1
+             (cd "$w/j3" && timeout 300 "$d" verify -n 30 -j 3 -q --report report --write-corpus corpus >table) || exit 1
+             test -s "$w/j1/report/report.json" && test -n "$(ls -A "$w/j1/corpus")" || { echo "FAIL: nothing written"; exit 1; }
+             diff -r -x timing.json "$w/j1" "$w/j3" && echo "-j 1 and -j 3: same table, report and corpus"]=]
+                   $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_jobs_deterministic)
+  add_test(NAME verify_shards_merge
+           COMMAND bash -c [=[
+             d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/single" "$w/merged"
+             (cd "$w/single" && timeout 300 "$d" verify -n 30 -j 2 -q --report report --write-corpus corpus >table) || exit 1
+             for k in 1 2 3; do timeout 300 "$d" verify -n 30 -j 1 -q --shard $k/3 --report "$w/shards" >/dev/null || exit 1; done
+             (cd "$w/merged" && timeout 300 "$d" merge "$w"/shards/shard-*-of-3.json -q --report report --write-corpus corpus >table) ||
+               exit 1
+             diff -r -x timing.json "$w/single" "$w/merged" && echo "3 shards merged: the single run's table, report and corpus"]=]
+                   $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_shards_merge)
+  add_test(NAME verify_merge_rejects
+           COMMAND bash -c [=[
+             d=$0 w=$1 bad=0; rm -rf "$w"; mkdir -p "$w"
+             shard() { timeout 60 "$d" verify -q --only "${ONLY:-L1.printed_u}" --report "$w/$1" "${@:2}" >/dev/null ||
+                         { echo "FAIL: shard $*"; bad=1; }; }
+             shard a -n 5 --shard 1/2; shard a -n 5 --shard 2/2; shard seed -n 5 -s 2 --shard 2/2
+             shard cases -n 6 --shard 2/2; shard three -n 5 --shard 2/3; ONLY=ccw shard only -n 5 --shard 2/2
+             sed 's/"claims_fingerprint": "[0-9a-f]*"/"claims_fingerprint": "0000000000000000"/' "$w/a/shard-2-of-2.json" >"$w/build.json"
+             sed 's/"dexrot": "[^"]*"/"dexrot": "0.0.0"/' "$w/a/shard-1-of-2.json" >"$w/v1.json"
+             sed 's/"dexrot": "[^"]*"/"dexrot": "0.0.0"/' "$w/a/shard-2-of-2.json" >"$w/v2.json"
+             echo '{"seed": 1}' >"$w/other.json"
+             expect() {  # merge refuses with exit code 2 and this message
+               local text=$1; shift
+               timeout 60 "$d" merge -q --report "$w/out" "$@" >/dev/null 2>"$w.err"; local rc=$?
+               [ $rc -eq 2 ] && grep -qF -- "$text" "$w.err" || { echo "FAIL: merge $* (exit $rc, want: $text)"; cat "$w.err"; bad=1; }
+             }
+             a1=$w/a/shard-1-of-2.json a2=$w/a/shard-2-of-2.json
+             expect 'shard(s) 2/2 missing' "$a1"
+             expect 'shard 1/2 is given twice' "$a1" "$a1" "$a2"
+             expect 'has seed 2 but' "$a1" "$w/seed/shard-2-of-2.json"
+             expect 'has cases 6 but' "$a1" "$w/cases/shard-2-of-2.json"
+             expect 'has shards 3 but' "$a1" "$w/three/shard-2-of-3.json"
+             expect 'has only "ccw" but' "$a1" "$w/only/shard-2-of-2.json"
+             expect 'has claims_fingerprint "0000000000000000" but' "$a1" "$w/build.json"
+             expect 'run the shards and the merge with the same build' "$w/v1.json" "$w/v2.json"
+             expect 'is not a shard report of dexrot verify --shard K/N' "$w/other.json"
+             expect 'cannot read' "$w/none.json"
+             timeout 60 "$d" merge -q --report "$w/out" "$a2" "$a1" >/dev/null || { echo "FAIL: a good merge"; bad=1; }
+             # verify's own checks on -j and --shard.
+             for args in "-j 0" "-j -1" "-j 1025" "--shard 0/2" "--shard 3/2" "--shard 1" "--shard 1/0" "--shard 1/100001" "--shard a/b"; do
+               timeout 20 "$d" verify $args -q --only L1.printed_u --report "$w/r" >/dev/null 2>"$w.err"; rc=$?
+               [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -qE 'expected (K/N|a plain decimal)' "$w.err" ||
+                 { echo "FAIL: verify $args: exit $rc"; cat "$w.err"; bad=1; }
+             done
+             timeout 20 "$d" verify --shard 1/2 --write-corpus "$w/c" -q --only L1.printed_u --report "$w/r" >/dev/null 2>"$w.err"
+             [ $? -eq 2 ] && grep -qF 'shrunk when the shards are joined' "$w.err" || { echo "FAIL: --shard with --write-corpus"; bad=1; }
+             exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_merge_rejects)
   set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
                        PROPERTIES LABELS adversarial)
 endif()

@@ -26,7 +26,7 @@ std::optional<std::uint64_t> plain_decimal(const std::string& text, std::uint64_
   for (char c : text) {
     if (c < '0' || c > '9') return std::nullopt;
     const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
-    if (n > (max - d) / 10) return std::nullopt;  // n * 10 + d > max
+    if (d > max || n > (max - d) / 10) return std::nullopt;  // n * 10 + d > max (max - d must not wrap)
     n = n * 10 + d;
   }
   if (n < min) return std::nullopt;

@@ -738,7 +738,7 @@ int run_merge(const MergeOptions& opts) {
   }
   const Shard& ref = shards.front();
   for (const Shard& s : shards) {
-    for (const char* field : {"dexrot", "claims_fingerprint", "seed", "cases", "only", "shards"})
+    for (const char* field : {"seed", "cases", "only", "shards", "dexrot", "claims_fingerprint"})
       if (s.doc.at(field) != ref.doc.at(field)) {
         std::cerr << who << ": " << s.file << " has " << field << " " << s.doc.at(field).dump() << " but " << ref.file
                   << " has " << ref.doc.at(field).dump()
