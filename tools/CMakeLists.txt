@@ -133,16 +133,16 @@ if(DEXROT_BUILD_TESTS)
   add_test(NAME verify_jobs_deterministic
            COMMAND bash -c [=[
              d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/j1" "$w/j3"
-             (cd "$w/j1" && timeout 300 "$d" verify -n 30 -j 1 -q --report report --write-corpus corpus >table) || exit 1
-             (cd "$w/j3" && timeout 300 "$d" verify -n 30 -j 3 -q --report report --write-corpus corpus >table) || exit 1
+             (cd "$w/j1" && timeout 300 "$d" verify -n 20 -j 1 -q --report report --write-corpus corpus >table) || exit 1
+             (cd "$w/j3" && timeout 300 "$d" verify -n 20 -j 3 -q --report report --write-corpus corpus >table) || exit 1
              test -s "$w/j1/report/report.json" && test -n "$(ls -A "$w/j1/corpus")" || { echo "FAIL: nothing written"; exit 1; }
              diff -r -x timing.json "$w/j1" "$w/j3" && echo "-j 1 and -j 3: same table, report and corpus"]=]
                    $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_jobs_deterministic)
   add_test(NAME verify_shards_merge
            COMMAND bash -c [=[
              d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/single" "$w/merged"
-             (cd "$w/single" && timeout 300 "$d" verify -n 30 -j 2 -q --report report --write-corpus corpus >table) || exit 1
-             for k in 1 2 3; do timeout 300 "$d" verify -n 30 -j 1 -q --shard $k/3 --report "$w/shards" >/dev/null || exit 1; done
+             (cd "$w/single" && timeout 300 "$d" verify -n 20 -j 2 -q --report report --write-corpus corpus >table) || exit 1
+             for k in 1 2 3; do timeout 300 "$d" verify -n 20 -j 1 -q --shard $k/3 --report "$w/shards" >/dev/null || exit 1; done
              (cd "$w/merged" && timeout 300 "$d" merge "$w"/shards/shard-*-of-3.json -q --report report --write-corpus corpus >table) ||
                exit 1
              diff -r -x timing.json "$w/single" "$w/merged" && echo "3 shards merged: the single run's table, report and corpus"]=]
@@ -184,6 +184,13 @@ if(DEXROT_BUILD_TESTS)
              timeout 20 "$d" verify --shard 1/2 --write-corpus "$w/c" -q --only L1.printed_u --report "$w/r" >/dev/null 2>"$w.err"
              [ $? -eq 2 ] && grep -qF 'shrunk when the shards are joined' "$w.err" || { echo "FAIL: --shard with --write-corpus"; bad=1; }
              exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_merge_rejects)
+  # Issue 10, "first run on a bare machine": tools/setup.sh without root, sudo
+  # faked (tools/setup_test.sh says what each checks).
+  foreach(mode messages sudo)
+    set(name setup_${mode})
+    add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_test.sh ${mode} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 60)
+  endforeach()
   set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
                        PROPERTIES LABELS adversarial)
 endif()

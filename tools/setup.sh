@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package dexrot needs to build, test and fuzz.
 # Idempotent: does nothing when all packages are already installed.
+# Needs root or sudo when a package is missing (and git to clone the repository).
+# On a bare Debian bookworm: about 180 MB to download, 1 GB of disk, then about
+# 5 minutes to build on 2 cores. apt/dpkg output goes to $DEXROT_SETUP_LOG
+# (default ${TMPDIR:-/tmp}/dexrot-setup.log); its tail is printed on failure.
+# For tests: DEXROT_SETUP_UID fakes the user id, DEXROT_SETUP_EXTRA_PACKAGES
+# adds packages to the list (ctest setup_messages, setup_sudo).
 set -euo pipefail
 
 packages=(
@@ -19,12 +25,59 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+for p in ${DEXROT_SETUP_EXTRA_PACKAGES:-}; do
+  packages+=("$p")
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
   exit 0
 fi
-echo "setup: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+echo "setup: ${#missing[@]} of ${#packages[@]} Debian packages are missing: ${missing[*]}"
+# Root, or sudo. Through sudo, env passes DEBIAN_FRONTEND (sudo's env_reset
+# drops it, and debconf then prints frontend fallbacks that look like failures).
+uid=${DEXROT_SETUP_UID:-$(id -u)}
+as_root=(env DEBIAN_FRONTEND=noninteractive LC_ALL=C)
+if [ "$uid" -ne 0 ]; then
+  if ! command -v sudo >/dev/null 2>&1; then
+    cat >&2 <<EOT
+setup: installing them needs root, and this user (uid $uid) is not root and has no sudo.
+setup: do one of these, then run tools/setup.sh again:
+  - as root:  apt-get install --no-install-recommends ${missing[*]}
+              (or run tools/setup.sh itself as root: su -c tools/setup.sh)
+  - as root, once: apt-get install sudo && usermod -aG sudo $(id -un 2>/dev/null || echo USER)
+    (log in again), then tools/setup.sh uses sudo
+What dexrot needs: Debian bookworm (or newer) with apt, root or sudo for the packages,
+git to clone the repository; about 180 MB to download, 1 GB of disk, ~5 min to build on 2 cores.
+EOT
+    exit 1
+  fi
+  as_root=(sudo "${as_root[@]}")
+fi
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "setup: apt-get not found: setup.sh installs Debian packages (Debian bookworm or newer);" \
+       "elsewhere install the equivalents of: ${missing[*]}" >&2
+  exit 1
+fi
+
+log=${DEXROT_SETUP_LOG:-${TMPDIR:-/tmp}/dexrot-setup.log}
+: >"$log" || { echo "setup: cannot write the log $log (set DEXROT_SETUP_LOG)" >&2; exit 1; }
+failed() {
+  echo "setup: $1 failed; the last lines of $log:" >&2
+  tail -n 25 "$log" >&2
+  exit 1
+}
+echo "setup: apt and dpkg output goes to $log"
+echo "setup: refreshing the package lists (apt-get update)"
+"${as_root[@]}" apt-get update >>"$log" 2>&1 </dev/null || failed "apt-get update"
+# What it costs, before installing: apt's own figures for exactly these packages.
+sizes=$(LC_ALL=C apt-get install --print-uris -y --no-install-recommends "${missing[@]}" 2>>"$log" |
+        sed -n -e 's/^Need to get \(.*\) of archives\./\1 to download/p' \
+               -e 's/^After this operation, \(.*\) of additional disk space will be used\./\1 of disk/p') || true
+sizes=${sizes//$'\n'/, }
+echo "setup: installing ${#missing[@]} packages: ${sizes:-about 180 MB to download, 1 GB of disk on a bare system}" \
+     "(then about 5 min to build on 2 cores)"
+"${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1 </dev/null ||
+  failed "apt-get install"
+echo "setup: installed ${missing[*]}"
