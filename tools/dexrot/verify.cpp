@@ -629,22 +629,20 @@ int run_verify(const VerifyOptions& opts) {
       const Task& task = tasks[i];
       const Claim& claim = *selected[task.reading];
       Part p = run_cases(claim, opts.seed, task.begin, task.end, stride);
-      std::unique_lock lock(m);
+      std::lock_guard lock(m);
       cases_done += p.tally.cases + p.errors;
       parts[task.reading].absorb(std::move(p));
       const bool reading_done = --remaining[task.reading] == 0;
       if (reading_done) ++readings_done;
-      const Part snapshot = reading_done ? parts[task.reading] : Part{};
-      const std::string status = "[" + std::to_string(readings_done) + "/" + std::to_string(selected.size()) +
-                                 " readings, " + std::to_string(cases_done) + "/" + std::to_string(total_cases) +
-                                 " cases, " + std::to_string(jobs) + " threads]";
-      lock.unlock();
+      // Printed under the lock: the status line only moves forward.
       if (reading_done)
         progress.line(reading_line(task.reading, selected.size(), claim,
                                    sharded ? "shard " + std::to_string(opts.shard) + "/" + std::to_string(opts.shards)
-                                           : row_verdict(claim, snapshot),
-                                   snapshot));
-      progress.status(status);
+                                           : row_verdict(claim, parts[task.reading]),
+                                   parts[task.reading]));
+      progress.status("[" + std::to_string(readings_done) + "/" + std::to_string(selected.size()) + " readings, " +
+                      std::to_string(cases_done) + "/" + std::to_string(total_cases) + " cases, " +
+                      std::to_string(jobs) + " threads]");
     });
   }
   const double case_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
