@@ -26,6 +26,7 @@
 #include <stdexcept>
 #include <streambuf>
 #include <system_error>
+#include <utility>
 
 namespace dexrot::io {
 
@@ -33,41 +34,88 @@ using nlohmann::json;
 
 namespace {
 
+// ---- answers as text (motion, track) ----
+
+/// The out fields of one answer as compact JSON text, member by member: the
+/// line path (answer_for_text) writes them without building a JSON tree.
+struct AnswerText {
+  const json* query = nullptr;  ///< the query being answered; only its op writes here
+  bool written = false;         ///< the op wrote its fields here (its returned JSON is empty)
+  std::vector<std::pair<std::string_view, std::string>> members;
+
+  template <class T>
+  void put(std::string_view key, const T& value) {
+    std::string text;
+    append_json(text, value);
+    members.emplace_back(key, std::move(text));
+  }
+};
+
+/// The line path's sink for the query it answers (answer_for_text sets it).
+thread_local AnswerText* text_sink = nullptr;
+
+/// The out fields of an op as a JSON object, key by key.
+struct JsonFields {
+  json out = json::object();
+  template <class T>
+  void put(std::string_view key, const T& value) {
+    out[std::string(key)] = to_json(value);
+  }
+};
+
+/// Runs `fields(sink)` on the line path's text sink when it is answering this
+/// very `query` (then returns an empty object), else builds the JSON object.
+template <class Fields>
+json emit_fields(const json& query, Fields&& fields) {
+  if (text_sink != nullptr && text_sink->query == &query && !text_sink->written) {
+    AnswerText& sink = *text_sink;
+    sink.members.clear();
+    fields(sink);
+    sink.written = true;
+    return json::object();
+  }
+  JsonFields j;
+  fields(j);
+  return std::move(j.out);
+}
+
 // ---- built-in ops ----
 
 /// Out fields of `motion` at one pose: u, R, G, X, sP, sQ.
-template <class FT>
-json motion_fields(const Grip<FT>& grip, const Pose<FT>& pose) {
-  return {{"u", to_json(pose.u)},
-          {"R", to_json(std::array<FT, 2>{pose.R.c, pose.R.s})},
-          {"G", to_json(grip.grip_centre(pose))},
-          {"X", to_json(grip.corner(pose))},
-          {"sP", to_json(grip.s_P(pose))},
-          {"sQ", to_json(grip.s_Q(pose))}};
+template <class FT, class Sink>
+void motion_fields(Sink& out, const CachedGrip<FT>& g, const Pose<FT>& pose, const Point2<FT>& G, const Point2<FT>& X) {
+  out.put("u", pose.u);
+  out.put("R", std::array<FT, 2>{pose.R.c, pose.R.s});
+  out.put("G", G);
+  out.put("X", X);
+  out.put("sP", g.grip.s_P(pose));
+  out.put("sQ", g.grip.s_Q(pose));
 }
 
 /// motion - in: polygon, i, j, P, Q, t.
 template <class FT>
 json motion_op(const json& query) {
-  Grip<FT> grip = grip_from_query<FT>(query);
-  Pose<FT> pose = grip.pose_at(rational_field<FT>(query, "t"));
-  return motion_fields(grip, pose);
+  const CachedGrip<FT>& g = cached_grip<FT>(query);
+  Pose<FT> pose = g.grip.pose_at(rational_field<FT>(query, "t"));
+  Point2<FT> G = g.grip.grip_centre(pose), X = pose.to_plane(g.corner_body);  // X = Grip::corner(pose)
+  return emit_fields(query, [&](auto& out) { motion_fields(out, g, pose, G, X); });
 }
 
 /// track - motion plus k; adds M, sM, D, h2 (Lemma 2).
 template <class FT>
 json track_op(const json& query) {
-  Grip<FT> grip = grip_from_query<FT>(query);
+  const CachedGrip<FT>& g = cached_grip<FT>(query);
   long long k = index_field(query, "k");
-  check_tracking_edge(grip, k);
-  Pose<FT> pose = grip.pose_at(rational_field<FT>(query, "t"));
-  TrackingState<FT> st = tracking_state(grip, static_cast<std::size_t>(k), pose);
-  json out = motion_fields(grip, pose);
-  out["M"] = to_json(st.M);
-  out["sM"] = to_json(st.s_M);
-  out["D"] = to_json(st.D);
-  out["h2"] = to_json(st.h2);
-  return out;
+  check_tracking_edge(g.grip, k);
+  Pose<FT> pose = g.grip.pose_at(rational_field<FT>(query, "t"));
+  TrackingState<FT> st = tracking_state(g.grip, static_cast<std::size_t>(k), pose);
+  return emit_fields(query, [&](auto& out) {
+    motion_fields(out, g, pose, st.G, st.X);  // tracking_state's G and X are grip_centre and corner at the pose
+    out.put("M", st.M);
+    out.put("sM", st.s_M);
+    out.put("D", st.D);
+    out.put("h2", st.h2);
+  });
 }
 
 /// force_closure - in: contacts, polygon (needed by edge contacts). out:
@@ -272,10 +320,22 @@ std::optional<std::string_view> member_text(std::string_view line, std::string_v
   return found;
 }
 
-/// An answer, and the text of the query's id to put in it verbatim.
+/// An answer, and the text of the query's id to put in it verbatim; `text`
+/// holds the op's fields when the op wrote them as text (answer is then
+/// {"op": .., "id": ..} only).
 struct TextAnswer {
   json answer;
   std::optional<std::string> id_text;
+  AnswerText text;
+};
+
+/// Sets text_sink for one answer (reset on every exit).
+struct SinkScope {
+  explicit SinkScope(AnswerText& sink) : saved(std::exchange(text_sink, &sink)) {}
+  ~SinkScope() { text_sink = saved; }
+  SinkScope(const SinkScope&) = delete;
+  SinkScope& operator=(const SinkScope&) = delete;
+  AnswerText* saved;
 };
 
 TextAnswer answer_for_text(std::string_view line) {
@@ -295,7 +355,13 @@ TextAnswer answer_for_text(std::string_view line) {
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e999
     return {error_answer(parse, "malformed JSON: " + parse_error_message(e)), {}};
   }
-  TextAnswer out{answer(query), {}};
+  TextAnswer out;
+  out.text.query = &query;
+  {
+    SinkScope scope(out.text);
+    out.answer = answer(query);
+  }
+  if (out.answer.contains("error")) out.text.written = false;  // an error after the fields: the error is the answer
   if (query.is_object() && query.contains("id"))
     if (std::optional<std::string_view> id = member_text(line, "id")) out.id_text = without_space(*id);
   return out;
@@ -306,7 +372,21 @@ std::string dump_line(const json& value) { return value.dump(-1, ' ', false, jso
 
 /// dump_line(answer), but with `id_text` as the text of its "id" member: the
 /// same bytes nlohmann writes for a compact object, member by member.
-std::string dump_answer(const TextAnswer& a) {
+std::string dump_answer(TextAnswer& a) {
+  if (a.text.written) {  // the op's text fields with "op" and "id", in nlohmann's (sorted) key order
+    auto& members = a.text.members;
+    for (auto it = a.answer.begin(); it != a.answer.end(); ++it)
+      members.emplace_back(it.key(), it.key() == "id" && a.id_text ? *a.id_text : dump_line(it.value()));
+    std::sort(members.begin(), members.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::string out = "{";
+    for (const auto& [key, text] : members) {
+      if (out.size() > 1) out += ',';
+      append_json_string(out, key);
+      out += ':';
+      out += text;
+    }
+    return out + "}";
+  }
   if (!a.id_text || !a.answer.is_object() || !a.answer.contains("id")) return dump_line(a.answer);
   std::string out = "{";
   for (auto it = a.answer.begin(); it != a.answer.end(); ++it) {
@@ -355,43 +435,6 @@ std::string what_of(std::exception_ptr e) {
   }
 }
 
-/// run_oracle, with `write_detail` saying why a write failed.
-StreamEnd run_stream(std::istream& in, std::ostream& out, const std::function<std::string()>& write_detail) {
-  StreamEnd end;
-  std::streambuf* buf = in.rdbuf();
-  std::string line;
-  while (buf != nullptr) {
-    bool got = false;
-    try {
-      got = read_bounded_line(*buf, line);
-    } catch (...) {
-      end.kind = StreamEnd::Kind::read_error;
-      end.message = "cannot read line " + std::to_string(end.answers + 1) + " of the input: " +
-                    what_of(std::current_exception());
-      return end;
-    }
-    if (!got) break;
-    const std::string answer = answer_line(line);
-    bool written = false;
-    try {
-      out << answer << '\n' << std::flush;
-      written = !out.fail();
-    } catch (...) {  // `out` has exceptions enabled
-    }
-    if (!written) {
-      end.kind = StreamEnd::Kind::write_error;
-      end.message = "cannot write the answer to line " + std::to_string(end.answers + 1) + ": " + write_detail();
-      return end;
-    }
-    ++end.answers;
-  }
-  try {
-    in.setstate(std::ios::eofbit);
-  } catch (...) {  // `in` has exceptions enabled
-  }
-  return end;
-}
-
 /// Waits until `fd` is ready for `events` (POLLIN or POLLOUT); 0 or an errno.
 int wait_for(int fd, short events) {
   pollfd p{fd, events, 0};
@@ -414,14 +457,24 @@ std::size_t read_some(int fd, char* data, std::size_t size) {
   }
 }
 
-/// An input buffer on a file descriptor (see read_some).
+/// True iff a read(2) on `fd` would not block now (data, EOF or an error).
+bool readable_now(int fd) {
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;
+}
+
+/// An input buffer on a file descriptor (see read_some). When it has to read
+/// and no input is waiting, it first calls the before_blocking hook, and ends
+/// the input (EOF) if the hook returns false.
 class FdInBuf : public std::streambuf {
  public:
   explicit FdInBuf(int fd) : fd_(fd) {}
+  void before_blocking(std::function<bool()> hook) { hook_ = std::move(hook); }
 
  protected:
   int_type underflow() override {
     if (gptr() == egptr()) {
+      if (hook_ && !readable_now(fd_) && !hook_()) return traits_type::eof();  // the caller may wait for answers
       std::size_t n = read_some(fd_, data_, sizeof data_);
       if (n == 0) return traits_type::eof();
       setg(data_, data_, data_ + n);
@@ -431,6 +484,7 @@ class FdInBuf : public std::streambuf {
 
  private:
   int fd_;
+  std::function<bool()> hook_;
   char data_[1 << 16];
 };
 
@@ -476,6 +530,72 @@ class FdOutBuf : public std::streambuf {
   int error_ = 0;
   char data_[1 << 16];
 };
+
+/// run_oracle, with `write_detail` saying why a write failed. With `fd_in`
+/// (the buffer under `in`), answers are flushed only before a read that would
+/// block and at the end; otherwise after each answer.
+StreamEnd run_stream(std::istream& in, std::ostream& out, const std::function<std::string()>& write_detail,
+                     FdInBuf* fd_in = nullptr) {
+  StreamEnd end;
+  std::size_t unflushed = 0;  // answers written to `out` but not yet flushed (fd_in only)
+  bool write_failed = false;
+  auto flush = [&] {
+    if (write_failed || unflushed == 0) return;
+    try {
+      out.flush();
+      write_failed = out.fail();
+    } catch (...) {  // `out` has exceptions enabled
+      write_failed = true;
+    }
+    if (!write_failed) end.answers += std::exchange(unflushed, 0);
+  };
+  auto write_error = [&] {
+    end.kind = StreamEnd::Kind::write_error;
+    end.message = "cannot write the answer to line " + std::to_string(end.answers + 1) + ": " + write_detail();
+    return end;
+  };
+  if (fd_in != nullptr) fd_in->before_blocking([&] {
+      flush();
+      return !write_failed;  // stop reading once an answer cannot be written
+    });
+  std::streambuf* buf = in.rdbuf();
+  std::string line;
+  while (buf != nullptr) {
+    bool got = false;
+    try {
+      got = read_bounded_line(*buf, line);
+    } catch (...) {
+      if (fd_in != nullptr) fd_in->before_blocking(nullptr);
+      flush();
+      if (write_failed) return write_error();
+      end.kind = StreamEnd::Kind::read_error;
+      end.message = "cannot read line " + std::to_string(end.answers + 1) + " of the input: " +
+                    what_of(std::current_exception());
+      return end;
+    }
+    if (write_failed) break;  // a flush before a blocking read failed
+    if (!got) break;
+    const std::string answer = answer_line(line);
+    try {
+      out << answer << '\n';
+      if (fd_in == nullptr) out << std::flush;
+      write_failed = out.fail();
+    } catch (...) {  // `out` has exceptions enabled
+      write_failed = true;
+    }
+    if (write_failed) break;
+    if (fd_in != nullptr) ++unflushed;
+    else ++end.answers;
+  }
+  if (fd_in != nullptr) fd_in->before_blocking(nullptr);
+  flush();
+  if (write_failed) return write_error();
+  try {
+    in.setstate(std::ios::eofbit);
+  } catch (...) {  // `in` has exceptions enabled
+  }
+  return end;
+}
 
 }  // namespace
 
@@ -532,7 +652,8 @@ json answer(const json& query) {
 
 std::string answer_line(std::string_view line) {
   try {
-    return dump_answer(answer_for_text(line));
+    TextAnswer a = answer_for_text(line);
+    return dump_answer(a);
   } catch (...) {  // only if building the answer itself fails (e.g. out of memory)
     return R"({"error":{"code":"internal","message":"internal error: could not build the answer"}})";
   }
@@ -563,12 +684,15 @@ StreamEnd run_oracle_fd(int in_fd, int out_fd) {
   FdOutBuf out_buf(out_fd);
   std::istream in(&in_buf);
   std::ostream out(&out_buf);
-  return run_stream(in, out, [&out_buf] {
-    int err = out_buf.error();
-    if (err == 0) return std::string("the output stream failed");
-    std::string text = std::generic_category().message(err);
-    return err == EPIPE ? text + " (the reader closed the pipe)" : text;
-  });
+  return run_stream(
+      in, out,
+      [&out_buf] {
+        int err = out_buf.error();
+        if (err == 0) return std::string("the output stream failed");
+        std::string text = std::generic_category().message(err);
+        return err == EPIPE ? text + " (the reader closed the pipe)" : text;
+      },
+      &in_buf);
 }
 
 std::string read_all_fd(int fd) {

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <boost/multiprecision/number.hpp>
 #include <cstddef>
 #include <string>
@@ -53,6 +54,11 @@ bool has_field(const nlohmann::json& query, std::string_view name);
 /// range is the core's business (bad_index); integers beyond long long are
 /// reported as bad_index here.
 long long index_from_json(const nlohmann::json& value, std::string_view field);
+
+/// Strict equality of JSON values: same type (an integer never equals a float,
+/// a signed integer never an unsigned one, unlike nlohmann's ==) and same value,
+/// recursively. The grip cache's key comparison.
+bool same_json(const nlohmann::json& a, const nlohmann::json& b);
 
 /// Names for messages: "polygon[3]", "contacts[1].point".
 std::string element_path(std::string_view array_field, std::size_t index);
@@ -209,6 +215,72 @@ Grip<FT> grip_from_query(const nlohmann::json& query) {
     };
     throw InputError(e.code(), std::string(e.what()) + " at the reference pose (" + edge(i) + ", " + edge(j) + ")");
   }
+}
+
+/// A validated grip and X in its body frame (intersection of lines e_i, e_j).
+template <class FT>
+struct CachedGrip {
+  Grip<FT> grip;
+  Point2<FT> corner_body;
+};
+
+/// grip_from_query, reused while consecutive queries (of one thread) repeat
+/// the fields polygon, i, j, P, Q exactly (same_json): the planner's loop over
+/// t. One entry per field type FT, so the backend is part of the key. A query
+/// that fails here caches nothing and throws what grip_from_query throws; a hit
+/// returns what grip_from_query would build, so no answer changes. The
+/// reference is valid until the thread's next call.
+template <class FT>
+const CachedGrip<FT>& cached_grip(const nlohmann::json& query) {
+  static constexpr std::array<std::string_view, 5> key_fields{"polygon", "i", "j", "P", "Q"};
+  struct Entry {
+    std::array<nlohmann::json, key_fields.size()> key;
+    std::optional<CachedGrip<FT>> value;
+  };
+  thread_local Entry last;
+  bool hit = last.value.has_value();
+  for (std::size_t n = 0; hit && n < key_fields.size(); ++n) {
+    auto it = query.find(key_fields[n]);
+    hit = it != query.end() && same_json(*it, last.key[n]);
+  }
+  if (hit) return *last.value;
+  last.value.reset();
+  Grip<FT> grip = grip_from_query<FT>(query);
+  Point2<FT> corner = grip.corner_body();
+  for (std::size_t n = 0; n < key_fields.size(); ++n) last.key[n] = query.at(key_fields[n]);
+  last.value.emplace(CachedGrip<FT>{std::move(grip), std::move(corner)});
+  return *last.value;
+}
+
+// ---- to JSON text, without a JSON tree (the bytes of nlohmann's compact dump) ----
+
+/// Appends `text` as a JSON string literal, escaped as nlohmann's dump escapes it.
+void append_json_string(std::string& out, std::string_view text);
+
+/// Appends to_json(x) as compact JSON text.
+template <class FT>
+  requires boost::multiprecision::is_number<FT>::value
+void append_json(std::string& out, const FT& x) {
+  append_json_string(out, to_text(x));
+}
+
+template <class FT>
+void append_json(std::string& out, const Vec2<FT>& p) {
+  out += '[';
+  append_json(out, p.x);
+  out += ',';
+  append_json(out, p.y);
+  out += ']';
+}
+
+template <class FT, std::size_t N>
+void append_json(std::string& out, const std::array<FT, N>& values) {
+  out += '[';
+  for (std::size_t n = 0; n < N; ++n) {
+    if (n > 0) out += ',';
+    append_json(out, values[n]);
+  }
+  out += ']';
 }
 
 // ---- contacts (force closure) ----
