@@ -39,6 +39,7 @@ if(DEXROT_BUILD_TESTS OR DEXROT_BUILD_TOOLS OR DEXROT_FUZZ)
   find_package(CGAL REQUIRED)
   add_subdirectory(properties/support)
   add_subdirectory(tools)
+  add_subdirectory(tools/python)  # `import dexrot` (pybind11), when pybind11 and Python are found
 endif()
 
 if(DEXROT_BUILD_TESTS)

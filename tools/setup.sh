@@ -13,6 +13,7 @@ packages=(
   libcli11-dev                    # the command line
   libbenchmark-dev                # benchmarks
   clang libclang-rt-14-dev        # libFuzzer and its sanitizer runtimes
+  pybind11-dev python3-dev python3-pytest  # the Python module dexrot and its tests
 )
 
 missing=()

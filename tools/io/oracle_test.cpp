@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ios>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -833,6 +834,131 @@ TEST(Stream, AnswerLineNeverThrows) {
     EXPECT_FALSE(io::is_internal_error(a)) << out;
   }
   EXPECT_EQ(json::parse(io::answer_line(junk[5]))["id"].size(), 1u);  // depth 64 is accepted
+}
+
+
+// ---- the cheaper stream (issue 10): grip cache, text answers, flushing ----
+
+/// answer_line(line) in a thread of its own: no grip cached before it.
+std::string fresh_answer(const std::string& line) {
+  std::string out;
+  std::thread([&] { out = io::answer_line(line); }).join();
+  return out;
+}
+
+// The same bytes as the oracle wrote before answers were written as text and
+// grips were cached (dexrot oracle at commit 2e4131d on these lines).
+TEST(GripCache, AnswersAreTheBytesOfTheJsonDump) {
+  const std::string motion = R"({"op":"motion","id":0,"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":"-5/19"})";
+  const std::string track = R"({"op":"track","id":0,"polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"k":1,"P":["1/3",1],"Q":[1,0],"t":"-5/19"})";
+  const std::string motion_answer = R"({"G":["121912/111747","5992/37249"],"R":["168/193","-95/193"],"X":["-10165/111747","206815/335241"],"id":0,"op":"motion","sP":"1423/1737","sQ":"2177/6948","u":["-10165/111747","206815/335241"]})";
+  const std::string track_answer = R"({"D":["1/9","-1/9"],"G":["121912/111747","5992/37249"],"M":["4927/1737","1121/1737"],"R":["168/193","-95/193"],"X":["-10165/111747","206815/335241"],"h2":"8","id":0,"op":"track","sM":"2546/5211","sP":"1423/1737","sQ":"2177/6948","u":["-10165/111747","206815/335241"]})";
+  for (int round = 0; round < 2; ++round) {  // a miss, then hits
+    EXPECT_EQ(io::answer_line(motion), motion_answer);
+    EXPECT_EQ(io::answer_line(track), track_answer);
+  }
+  // The in-process answer (JSON tree, no text sink) holds the same values.
+  EXPECT_EQ(io::answer(json::parse(motion)), json::parse(motion_answer));
+  EXPECT_EQ(io::answer(json::parse(track)), json::parse(track_answer));
+  // Ids as written, and an id whose text is not nlohmann's (text path too).
+  std::string with_id = motion;
+  with_id.replace(with_id.find("\"id\":0"), 6, "\"id\": [1E2, \"a\\u0041\"]");
+  std::string want = motion_answer;
+  want.replace(want.find("\"id\":0"), 6, "\"id\":[1E2,\"a\\u0041\"]");
+  EXPECT_EQ(io::answer_line(with_id), want);
+}
+
+TEST(GripCache, InterleavedRepeatsChangesAndErrorsGiveTheUncachedAnswers) {
+  const std::string grip = R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0])";
+  const std::string other = R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["2/3",2],"Q":[1,0])";
+  auto line = [](const std::string& op, const std::string& fields, const std::string& rest) {
+    return "{\"op\":\"" + op + "\"," + fields + "," + rest + "}";
+  };
+  struct Case {
+    std::string line, code;  // code: "" for an answer, else the error code
+    std::size_t hits, misses;  // cached_grip<Rational> counts this line adds
+  };
+  const std::vector<Case> cases = {
+      {line("motion", grip, R"("t":"1/5")"), "", 0, 1},
+      {line("motion", grip, R"("t":"-7/9")"), "", 1, 0},                       // a hit
+      {line("motion", grip, R"("t":0.5)"), "parse", 1, 0},                     // an error after a hit (t)
+      {line("motion", grip, R"("t":"3/7","id":9)"), "", 1, 0},                 // a hit after an error (t)
+      {line("track", grip, R"("k":1,"t":"3/7")"), "", 1, 0},                   // motion's grip serves track
+      {line("track", grip, R"("k":2,"t":"3/7")"), "bad_index", 1, 0},          // k == i after a hit
+      {line("track", grip, R"("k":1,"t":"1/2","backend":"cpp")"), "", 0, 0},   // the cpp backend's own cache
+      {line("motion", other, R"("t":"1/5")"), "", 0, 1},                       // a changed grip: a miss
+      {line("motion", grip, R"("t":"1/5")"), "", 0, 1},                       // changed back: a miss
+      // The same values with a float in them: a miss and the parse error (nlohmann's == says equal).
+      {line("motion", R"("polygon":[[0,0],[4.0,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0])", R"("t":"1/5")"), "parse", 0, 1},
+      {line("motion", grip, R"("t":"1/5")"), "", 0, 1},                       // rebuilt after an error in the grip
+      {line("motion", R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1.0],"Q":[1,0])", R"("t":"1/5")"), "parse", 0, 1},
+      {line("motion", R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":2,"P":["1/3",1],"Q":[1,0])", R"("t":"1/5")"), "bad_index", 0, 1},
+      {line("motion", R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1])", R"("t":"1/5")"), "parse", 0, 1},  // no Q
+      {line("motion", R"("polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[2,1])", R"("t":"1/5")"), "not_on_edge", 0, 1},
+      {line("motion", R"("polygon":[[0,0],[1,3],[4,0]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0])", R"("t":"1/5")"), "not_ccw", 0, 1},
+      {line("motion", grip, R"("t":"1/5")"), "", 0, 1},
+      {line("motion", grip, R"("t":"1/5")"), "", 1, 0},
+  };
+  std::thread([&] {  // a thread of its own: an empty cache at the start
+    io::GripCacheCounts& counts = io::grip_cache_counts<Rational>();
+    for (const Case& c : cases) {
+      const io::GripCacheCounts before = counts;
+      const std::string got = io::answer_line(c.line);
+      EXPECT_EQ(got, fresh_answer(c.line)) << c.line;
+      EXPECT_EQ(code_of(json::parse(got)), c.code) << c.line << " -> " << got;
+      EXPECT_EQ(counts.hits - before.hits, c.hits) << c.line;
+      EXPECT_EQ(counts.misses - before.misses, c.misses) << c.line;
+    }
+  }).join();
+}
+
+TEST(GripCache, KeyIsStrict) {
+  EXPECT_TRUE(json(1) == json(1.0));  // why the cache does not use nlohmann's ==
+  EXPECT_FALSE(io::same_json(json(1), json(1.0)));
+  EXPECT_FALSE(io::same_json(json(1), json(-1)));
+  EXPECT_FALSE(io::same_json(json::parse("1"), json::parse("-1")));
+  EXPECT_FALSE(io::same_json(json::parse(R"([["1/3",1]])"), json::parse(R"([["1/3",1.0]])")));
+  EXPECT_FALSE(io::same_json(json::parse(R"(["1/3"])"), json::parse(R"(["2/6"])")));
+  EXPECT_FALSE(io::same_json(json::parse(R"({"a":1})"), json::parse(R"({"b":1})")));
+  EXPECT_TRUE(io::same_json(json::parse(R"([[0,"1/3"],{"a":[true,null]}])"), json::parse(R"([[0,"1/3"],{"a":[true,null]}])")));
+}
+
+/// Reads one line from `fd` within `timeout_ms` (the line without '\n'); nullopt on timeout or EOF.
+std::optional<std::string> read_line_within(int fd, int timeout_ms) {
+  std::string line;
+  const auto stop = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  for (;;) {
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(stop - std::chrono::steady_clock::now()).count();
+    pollfd p{fd, POLLIN, 0};
+    if (left <= 0 || ::poll(&p, 1, static_cast<int>(left)) <= 0) return std::nullopt;
+    char c;
+    if (::read(fd, &c, 1) != 1) return std::nullopt;
+    if (c == '\n') return line;
+    line.push_back(c);
+  }
+}
+
+// An interactive caller: the input pipe stays open, each answer is read before
+// the next query is sent (also when a partial next line is already waiting).
+TEST(StreamFd, InteractiveCallerGetsEachAnswerAtOnce) {
+  Pipe in, out;
+  io::StreamEnd end;
+  std::thread oracle([&] { end = io::run_oracle_fd(in.fd[0], out.fd[1]); });
+  auto send = [&](const std::string& text) {
+    ASSERT_EQ(::write(in.fd[1], text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  };
+  const std::string q1 = triangle_query("motion").dump(), q2 = track_query().dump(), q3 = R"({"op":"ops","id":3})";
+  send(q1 + "\n");
+  EXPECT_EQ(read_line_within(out.fd[0], 10000), io::answer_line(q1));
+  send(q2 + "\n" + q3.substr(0, 5));  // the next line's start comes with it
+  EXPECT_EQ(read_line_within(out.fd[0], 10000), io::answer_line(q2));
+  send(q3.substr(5) + "\n");
+  EXPECT_EQ(read_line_within(out.fd[0], 10000), io::answer_line(q3));
+  in.close_write();
+  oracle.join();
+  EXPECT_TRUE(end.ok()) << end.message;
+  EXPECT_EQ(end.answers, 3u);
+  EXPECT_EQ(read_line_within(out.fd[0], 1000), std::nullopt);  // nothing more
 }
 
 }  // namespace

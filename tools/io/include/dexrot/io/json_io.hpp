@@ -224,6 +224,16 @@ struct CachedGrip {
   Point2<FT> corner_body;
 };
 
+/// How often cached_grip<FT> reused its entry (hits) or built a grip (misses), this thread.
+struct GripCacheCounts {
+  std::size_t hits = 0, misses = 0;
+};
+template <class FT>
+GripCacheCounts& grip_cache_counts() {
+  thread_local GripCacheCounts counts;
+  return counts;
+}
+
 /// grip_from_query, reused while consecutive queries (of one thread) repeat
 /// the fields polygon, i, j, P, Q exactly (same_json): the planner's loop over
 /// t. One entry per field type FT, so the backend is part of the key. A query
@@ -243,7 +253,11 @@ const CachedGrip<FT>& cached_grip(const nlohmann::json& query) {
     auto it = query.find(key_fields[n]);
     hit = it != query.end() && same_json(*it, last.key[n]);
   }
-  if (hit) return *last.value;
+  if (hit) {
+    ++grip_cache_counts<FT>().hits;
+    return *last.value;
+  }
+  ++grip_cache_counts<FT>().misses;
   last.value.reset();
   Grip<FT> grip = grip_from_query<FT>(query);
   Point2<FT> corner = grip.corner_body();
