@@ -94,7 +94,7 @@ struct StreamEnd {
 
 /// Reads lines until EOF; writes one answer line per input line (a final line
 /// without '\n' counts; a '\r' right before the line's end is dropped, then
-/// the length limit applies) and flushes after each. Memory per line is bounded
+/// the length limit applies) and flushes after each (run_oracle_fd flushes less). Memory per line is bounded
 /// by max_line_bytes. Stops at the first read error (an exception thrown by
 /// in's buffer) or write error (`out` failing on the write or flush of an
 /// answer) and reports it; never throws.
@@ -102,7 +102,10 @@ StreamEnd run_oracle(std::istream& in, std::ostream& out);
 
 /// run_oracle on file descriptors, as `dexrot oracle` runs on 0 and 1: read(2)
 /// and write(2), retried on EINTR; a non-blocking descriptor is waited on with
-/// poll(2), so no answer is dropped. An I/O error (closed descriptor, directory,
+/// poll(2), so no answer is dropped. Answers are flushed only when no further
+/// input is waiting (before a read(2) that poll(2) says would block) and at the
+/// end, so an interactive caller gets each answer at once; after a write error
+/// StreamEnd::answers counts the answers flushed before it. An I/O error (closed descriptor, directory,
 /// disk full, EPIPE when SIGPIPE is ignored, ...) ends the run, its errno text
 /// in the message. With SIGPIPE at its default, a closed reader kills the
 /// process (quietly) on the next write.
