@@ -27,8 +27,10 @@ check tools/io/ops_robust.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claim
 check tools/io/ops_containing.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
 check tools/io/budget.cpp "dexrot/support/|\"(draw|verify)\\.hpp" "the claims or the CLI"
 check properties/support "\"(draw|verify)\\.hpp|CLI/" "the CLI"
-# No floating point in the exact core (SPEC 1).
-fp=$(grep -rnwE "float|double|long double" core/include --include=*.hpp | grep -vE "^[^:]+:[0-9]+:\s*//" | grep -vE "//.*\b(float|double)\b" || true)
+# No floating point in the exact core (SPEC 1). The one exemption,
+# interval_filter.hpp, decides orientation signs in interval arithmetic with
+# directed rounding and falls back to exact whenever the interval contains 0.
+fp=$(grep -rnwE "float|double|long double" core/include --include=*.hpp | grep -v "^core/include/dexrot/interval_filter.hpp:" | grep -vE "^[^:]+:[0-9]+:\s*//" | grep -vE "//.*\b(float|double)\b" || true)
 if [ -n "$fp" ]; then echo "layers: floating point in core/:"; echo "$fp"; status=1; fi
 [ $status -eq 0 ] && echo "layers: clean (core <- io <- support <- CLI)"
 exit $status

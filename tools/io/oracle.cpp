@@ -94,8 +94,8 @@ struct Registry {
   std::map<std::string, Handler, std::less<>> ops;
 
   Registry() {
-    ops["motion"] = on_backends(motion_op<Rational>, motion_op<CppRational>);
-    ops["track"] = on_backends(track_op<Rational>, track_op<CppRational>);
+    ops["motion"] = on_backends(motion_op<SmallRational>, motion_op<Rational>, motion_op<CppRational>);
+    ops["track"] = on_backends(track_op<SmallRational>, track_op<Rational>, track_op<CppRational>);
     ops["force_closure"] =
         force_closure_with_friction(on_backends(force_closure_op<Rational>, force_closure_op<CppRational>));
     ops["critical_friction"] = critical_friction_handler();
@@ -113,6 +113,17 @@ struct Registry {
 
 Handler on_backends(OpFunction mpq, OpFunction cpp) {
   return [mpq, cpp](const json& query) { return backend_of(query) == Backend::cpp ? cpp(query) : mpq(query); };
+}
+
+Handler on_backends(OpFunction fast, OpFunction mpq, OpFunction cpp) {
+  return [fast, mpq, cpp](const json& query) {
+    switch (backend_of(query)) {
+      case Backend::fast: return fast(query);
+      case Backend::mpq: return mpq(query);
+      case Backend::cpp: break;
+    }
+    return cpp(query);
+  };
 }
 
 namespace {
@@ -502,11 +513,12 @@ std::vector<std::string> op_names() {
 }
 
 Backend backend_of(const json& query) {
-  if (!query.is_object() || !query.contains("backend")) return Backend::mpq;
+  if (!query.is_object() || !query.contains("backend")) return Backend::fast;
   const json& b = query.at("backend");
+  if (b == "fast") return Backend::fast;
   if (b == "mpq") return Backend::mpq;
   if (b == "cpp") return Backend::cpp;
-  throw_parse("backend", "expected \"mpq\" or \"cpp\"; got " + (b.is_string() ? excerpt(b.get_ref<const std::string&>()) : describe_type(b)));
+  throw_parse("backend", "expected \"fast\", \"mpq\" or \"cpp\"; got " + (b.is_string() ? excerpt(b.get_ref<const std::string&>()) : describe_type(b)));
 }
 
 json error_answer(std::string_view code, std::string_view message, const json& query) {

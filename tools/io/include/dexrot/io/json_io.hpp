@@ -14,6 +14,7 @@
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
 #include "dexrot/polygon.hpp"
+#include "dexrot/small_rational.hpp"
 #include "dexrot/vec2.hpp"
 
 #include <nlohmann/json.hpp>
@@ -125,6 +126,7 @@ template <class FT>
 nlohmann::json to_json(const FT& x) {
   return to_text(x);
 }
+inline nlohmann::json to_json(const SmallRational& x) { return x.text(); }
 
 /// A point or vector as [x, y].
 template <class FT>

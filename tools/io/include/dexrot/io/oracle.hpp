@@ -44,12 +44,16 @@ std::vector<std::string> op_names();
 
 using OpFunction = nlohmann::json (*)(const nlohmann::json&);
 
-/// A handler that runs `mpq` or `cpp` as the query's "backend" field asks.
+/// A handler that runs `mpq` or `cpp` as the query's "backend" field asks
+/// (the default, "fast", runs `mpq` for ops without a SmallRational build).
 Handler on_backends(OpFunction mpq, OpFunction cpp);
+/// The same with the SmallRational build `fast` for "fast" (the default).
+Handler on_backends(OpFunction fast, OpFunction mpq, OpFunction cpp);
 
 /// The exact backend a query asks for with its optional "backend" field:
-/// "mpq" (default, GMP) or "cpp" (Boost cpp_rational). Anything else: parse.
-enum class Backend { mpq, cpp };
+/// "fast" (default, dexrot::SmallRational), "mpq" (GMP) or "cpp" (Boost
+/// cpp_rational). Anything else: parse.
+enum class Backend { fast, mpq, cpp };
 Backend backend_of(const nlohmann::json& query);
 
 // ---- answering ----

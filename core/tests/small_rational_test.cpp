@@ -1,0 +1,203 @@
+// small_rational_test.cpp - SmallRational (small_rational.hpp) is the same
+// exact field as mpq: every operation, comparison, text and parse agrees with
+// mpq_rational on random values around the 64-bit boundaries, and the
+// filtered orientation (interval_filter.hpp) agrees with the exact one on
+// degenerate and near-degenerate inputs where double rounding fails.
+#include "dexrot/small_rational.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace dexrot {
+namespace {
+
+constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+
+Rational mpq_of(std::int64_t n, std::int64_t d) { return Rational(n) / Rational(d); }
+
+/// The representation invariant: small exactly when numerator and
+/// denominator fit (|n| <= INT64_MAX, d <= INT64_MAX), else big.
+void expect_canonical(const SmallRational& x) {
+  Rational q = x.to_mpq();
+  bool fits = abs(boost::multiprecision::numerator(q)) <= kMax && boost::multiprecision::denominator(q) <= kMax;
+  EXPECT_EQ(x.is_small(), fits) << x;
+  if (x.is_small()) {
+    EXPECT_GT(x.small_den(), 0);
+    EXPECT_EQ(std::gcd(x.small_num() < 0 ? -x.small_num() : x.small_num(), x.small_den()), x.small_num() == 0 ? x.small_den() : 1);
+  }
+}
+
+/// Values near every boundary the fast path has: 0, +-1, 2^31, 2^32, 2^53,
+/// 2^62, INT64_MAX, INT64_MIN, random 64-bit, and values beyond 64 bits.
+std::int64_t pick_int(std::mt19937_64& rng) {
+  static const std::vector<std::int64_t> edges = {0, 1, -1, 2, 3, (1LL << 31) - 1, 1LL << 31, 1LL << 32,
+                                                  (1LL << 32) + 1, 1LL << 53, (1LL << 53) + 1, 1LL << 62,
+                                                  kMax, kMax - 1, kMin, kMin + 1, -kMax, 3037000499LL,
+                                                  3037000500LL, 6700417, 641};
+  switch (rng() % 4) {
+    case 0: return edges[rng() % edges.size()];
+    case 1: return static_cast<std::int64_t>(rng() % 41) - 20;
+    case 2: return static_cast<std::int64_t>(rng()) >> (rng() % 64);
+    default: return static_cast<std::int64_t>(rng());
+  }
+}
+
+Rational pick_rational(std::mt19937_64& rng) {
+  std::int64_t n = pick_int(rng), d = pick_int(rng);
+  if (d == 0) d = 1;
+  Rational q = Rational(n) / Rational(d);
+  if (rng() % 8 == 0) q *= Rational(pick_int(rng) | 1) * Rational(kMax);  // beyond 64 bits
+  if (rng() % 8 == 0) q /= Rational(kMax - 2);
+  return q;
+}
+
+TEST(SmallRational, ConstructsAtTheBoundaries) {
+  for (std::int64_t v : {std::int64_t(0), std::int64_t(1), kMax, kMin, kMin + 1, -kMax}) {
+    SmallRational x(v);
+    EXPECT_EQ(x.to_mpq(), Rational(v));
+    expect_canonical(x);
+  }
+  EXPECT_FALSE(SmallRational(kMin).is_small());  // -INT64_MIN does not fit
+  EXPECT_TRUE(SmallRational(kMin + 1).is_small());
+  EXPECT_FALSE(SmallRational(std::numeric_limits<std::uint64_t>::max()).is_small());
+  EXPECT_EQ(SmallRational(std::numeric_limits<std::uint64_t>::max()).to_mpq(),
+            Rational(std::numeric_limits<std::uint64_t>::max()));
+  EXPECT_EQ(SmallRational(kMax) + SmallRational(1), SmallRational(Rational(kMax) + 1));
+  EXPECT_EQ((SmallRational(kMax) + SmallRational(1)) - SmallRational(1), SmallRational(kMax));
+  EXPECT_TRUE(((SmallRational(kMax) + SmallRational(1)) - SmallRational(1)).is_small());  // demoted again
+  EXPECT_EQ(-SmallRational(kMin), SmallRational(Rational(kMax) + 1));
+  EXPECT_THROW(SmallRational(1) / SmallRational(0), std::overflow_error);
+}
+
+TEST(SmallRational, AgreesWithMpqOnRandomValues) {
+  std::mt19937_64 rng(20261217);
+  for (int round = 0; round < 200000; ++round) {
+    Rational qa = pick_rational(rng), qb = pick_rational(rng);
+    SmallRational a(qa), b(qb);
+    ASSERT_EQ(a.to_mpq(), qa);
+    expect_canonical(a);
+    SmallRational sum = a + b, diff = a - b, prod = a * b, neg = -a;
+    ASSERT_EQ(sum.to_mpq(), qa + qb) << a << " + " << b;
+    ASSERT_EQ(diff.to_mpq(), qa - qb) << a << " - " << b;
+    ASSERT_EQ(prod.to_mpq(), qa * qb) << a << " * " << b;
+    ASSERT_EQ(neg.to_mpq(), Rational(-qa)) << a;
+    expect_canonical(sum);
+    expect_canonical(diff);
+    expect_canonical(prod);
+    if (qb != 0) {
+      SmallRational quot = a / b;
+      ASSERT_EQ(quot.to_mpq(), qa / qb) << a << " / " << b;
+      expect_canonical(quot);
+    }
+    ASSERT_EQ(a < b, qa < qb) << a << " < " << b;
+    ASSERT_EQ(a == b, qa == qb) << a << " == " << b;
+    ASSERT_EQ(a == a, true);
+    ASSERT_EQ(sign_of(a), sign_of(qa));
+    ASSERT_EQ(to_text(a), to_text(qa));
+    SmallRational c = a;
+    c += b;
+    c *= b;
+    ASSERT_EQ(c.to_mpq(), (qa + qb) * qb);
+  }
+}
+
+TEST(SmallRational, ParsesLikeMpq) {
+  for (std::string text : {"0", "-0", "+7", "007", "-3/4", "6/8", "-6/-8", "1/0", "", "-", "1/", "/2", "0.125", "-.5",
+                           "12.", "999999999999999999", "9999999999999999999", "-9223372036854775807",
+                           "-9223372036854775808", "9223372036854775807/9223372036854775806", "1/999999999999999999",
+                           "123456789012345678/1234567890123456789", "0x10", " 1", "1 ", "3/+4"}) {
+    std::string want, got;
+    try {
+      want = to_text(parse_rational<Rational>(text));
+    } catch (const InputError& e) {
+      want = std::string("error ") + code_name(e.code()).data() + ": " + e.what();
+    }
+    try {
+      SmallRational x = parse_rational<SmallRational>(text);
+      expect_canonical(x);
+      got = to_text(x);
+    } catch (const InputError& e) {
+      got = std::string("error ") + code_name(e.code()).data() + ": " + e.what();
+    }
+    EXPECT_EQ(got, want) << '"' << text << '"';
+  }
+  std::string long_text(600, '1');
+  EXPECT_THROW(parse_rational<SmallRational>(long_text), InputError);
+}
+
+// ---- the filtered orientation ----
+
+int exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+  return orientation(Point2<Rational>{a.x.to_mpq(), a.y.to_mpq()}, Point2<Rational>{b.x.to_mpq(), b.y.to_mpq()},
+                     Point2<Rational>{c.x.to_mpq(), c.y.to_mpq()});
+}
+Point2<SmallRational> P(const Rational& x, const Rational& y) { return {SmallRational(x), SmallRational(y)}; }
+int double_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+  auto d = [](const SmallRational& v) { return v.to_mpq().convert_to<double>(); };
+  double det = (d(b.x) - d(a.x)) * (d(c.y) - d(a.y)) - (d(b.y) - d(a.y)) * (d(c.x) - d(a.x));
+  return (det > 0) - (det < 0);
+}
+
+TEST(FilteredOrientation, CollinearWithHugeAndTinyCoordinates) {
+  std::mt19937_64 rng(7);
+  int double_wrong = 0, cases = 0;
+  for (int round = 0; round < 20000; ++round) {
+    // a + s (b - a) for a rational s: exactly collinear, coordinates from
+    // 2^-60 to 2^62 (integers, fractions near 2^53, big values).
+    Rational scale = round % 3 == 0 ? Rational(1) / Rational(1LL << 60) : round % 3 == 1 ? Rational(1LL << 40) : Rational(1);
+    Rational ax = Rational(pick_int(rng) >> 2) * scale, ay = Rational(pick_int(rng) >> 2) * scale;
+    Rational dx = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 97) + 1), dy = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 89) + 1);
+    Rational s = mpq_of(static_cast<std::int64_t>(rng() % 2001) - 1000, (rng() % 13) + 1);
+    auto a = P(ax, ay), b = P(ax + dx, ay + dy), c = P(ax + s * dx, ay + s * dy);
+    ASSERT_EQ(orientation(a, b, c), 0) << a << b << c;
+    ASSERT_EQ(orientation(b, c, a), 0);
+    ASSERT_EQ(orientation(c, a, b), 0);
+    ++cases;
+    double_wrong += double_orientation(a, b, c) != 0;
+  }
+  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
+}
+
+TEST(FilteredOrientation, NearDegenerateWhereDoubleGetsTheSignWrong) {
+  // c is b moved off the line by 1/2^k (k up to 80): tiny signed offsets on
+  // coordinates around 2^52, where the double determinant rounds to 0 or flips.
+  std::mt19937_64 rng(11);
+  int double_wrong = 0, cases = 0;
+  for (int round = 0; round < 20000; ++round) {
+    std::int64_t base = (std::int64_t(1) << 52) + static_cast<std::int64_t>(rng() % 1000);
+    auto a = P(Rational(0), Rational(0));
+    Rational bx(base), by(base + 1 + static_cast<std::int64_t>(rng() % 7));
+    Rational s = mpq_of(static_cast<std::int64_t>(rng() % 5) + 2, 1);
+    Rational eps = Rational(1) / Rational(std::int64_t(1) << (rng() % 62)) / Rational(1 + rng() % 1000);
+    if (rng() % 2) eps = -eps;
+    auto b = P(bx, by), c = P(s * bx + (round % 2 ? eps : Rational(0)), s * by + (round % 2 ? Rational(0) : eps));
+    int want = exact_orientation(a, b, c);
+    ASSERT_NE(want, 0);
+    ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
+    ASSERT_EQ(orientation(c, a, b), want);
+    ASSERT_EQ(orientation(a, c, b), -want);
+    ++cases;
+    double_wrong += double_orientation(a, b, c) != want;
+  }
+  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
+}
+
+TEST(FilteredOrientation, AgreesWithExactOnRandomPoints) {
+  std::mt19937_64 rng(13);
+  for (int round = 0; round < 100000; ++round) {
+    auto a = P(pick_rational(rng), pick_rational(rng)), b = P(pick_rational(rng), pick_rational(rng));
+    auto c = round % 2 ? P(pick_rational(rng), pick_rational(rng)) : P(b.x.to_mpq() * 2 - a.x.to_mpq(), b.y.to_mpq() * 2 - a.y.to_mpq());
+    ASSERT_EQ(orientation(a, b, c), exact_orientation(a, b, c)) << a << b << c;
+  }
+}
+
+}  // namespace
+}  // namespace dexrot
