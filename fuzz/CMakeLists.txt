@@ -14,7 +14,8 @@ set(DEXROT_FUZZ_HARNESSES
     claims_polygon    # S2.3 corrected / not fewer, T.n_bound cycle_length
     claims_gait       # A.four_finger_gait failure_explained
     claims_robust     # T.step_map, T.corrected, T.theorem converses, T.gait_agrees, L5.chain towards_next
-    backend_diff      # mpq_rational against cpp_rational, every op
+    backend_diff      # mpq_rational against cpp_rational and SmallRational, every op
+    fast_diff         # SmallRational arithmetic, orientation, motion/track against mpq
     float_diff        # exact against plain double (float_model.hpp)
     draw_input        # dexrot draw's input file (tools/dexrot/draw.hpp)
     verify_args       # dexrot's command line, verify's options (tools/dexrot/cli.hpp)

@@ -1,6 +1,7 @@
 // backend_diff - differential: the oracle on GMP's mpq_rational against the
-// same code on Boost's cpp_rational ("backend": "mpq" / "cpp"). They must
-// agree exactly, field for field and digit for digit, errors included.
+// same code on Boost's cpp_rational and on SmallRational ("backend": "mpq" /
+// "cpp" / "fast", the default). They must agree exactly, field for field and
+// digit for digit, errors included.
 //
 // The bytes pick any claim's generator (every op of SPEC 4 is covered) and
 // decode its query (FdpSource); then they may move the whole instance by a
@@ -73,13 +74,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     dexrot::fuzz::fail(kHarness, claim.label() + ": decoding threw: " + e.what(), q, &src.drawn());
   }
-  json qm = q, qc = q;
+  json qm = q, qc = q, qf = q;
   qm["backend"] = "mpq";
   qc["backend"] = "cpp";
-  json a = dexrot::io::answer(qm), b = dexrot::io::answer(qc);
+  qf["backend"] = "fast";
+  json a = dexrot::io::answer(qm), b = dexrot::io::answer(qc), f = dexrot::io::answer(qf);
   std::string problem = dexrot::fuzz::answer_problem(a);
   if (!problem.empty()) dexrot::fuzz::fail(kHarness, "mpq answer: " + problem, qm, &src.drawn());
   if (a != b)
     dexrot::fuzz::fail(kHarness, "the backends disagree\nmpq: " + a.dump() + "\ncpp: " + b.dump(), qm, &src.drawn());
+  if (a != f)
+    dexrot::fuzz::fail(kHarness, "the backends disagree\nmpq: " + a.dump() + "\nfast: " + f.dump(), qm, &src.drawn());
   return 0;
 }
