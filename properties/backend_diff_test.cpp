@@ -1,6 +1,6 @@
 // backend_diff_test - the same core code on two independent exact backends
-// (GMP's mpq through Boost, and Boost's own cpp_rational) gives identical
-// answers, digit for digit.
+// (GMP's mpq through Boost, and Boost's own cpp_rational) and on the fast
+// SmallRational (small_rational.hpp) gives identical answers, digit for digit.
 #include "props.hpp"
 
 #include "dexrot/io/json_io.hpp"
@@ -34,6 +34,25 @@ TEST(Backends, MpqAndCppRationalAgreeOnTrack) {
     PrngSource src(c);
     json q = lemma2->generate(src);
     ASSERT_EQ(track_answer<Rational>(q), track_answer<CppRational>(q)) << q.dump();
+  }
+}
+
+// The same track queries, and their motion twins, on the fast field and
+// through the oracle's default backend ("fast") against "mpq".
+TEST(Backends, MpqAndSmallRationalAgreeOnTrackAndMotion) {
+  const Claim* lemma2 = find_claim("L2.circle", "lemma2");
+  ASSERT_NE(lemma2, nullptr);
+  std::size_t n = dexrot::props::case_count();
+  for (std::size_t c = 0; c < n; ++c) {
+    PrngSource src(c);
+    json q = lemma2->generate(src);
+    ASSERT_EQ(track_answer<Rational>(q), track_answer<SmallRational>(q)) << q.dump();
+    for (const char* op : {"track", "motion"}) {
+      json mpq = q, fast = q;
+      mpq["op"] = fast["op"] = op;
+      mpq["backend"] = "mpq";
+      ASSERT_EQ(io::answer(mpq), io::answer(fast)) << fast.dump();
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "dexrot/io/ops_containing.hpp"
 #include "dexrot/io/ops_friction.hpp"
 #include "dexrot/io/ops_robust.hpp"
+#include "dexrot/small_rational.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <poll.h>

@@ -5,6 +5,10 @@
 // (< and ==). The default is GMP's rational through Boost.Multiprecision;
 // cpp_rational is the independent second backend for differential tests, and
 // dual numbers (dual.hpp) run the same algebra to take exact derivatives.
+// SmallRational (small_rational.hpp) is the fast exact field the oracle runs
+// motion and track on: a reduced 64-bit fraction computed in __int128 that
+// falls back to mpq when a value does not fit, so it is the same rational as
+// mpq for every operation; its orientation is filtered (interval_filter.hpp).
 #pragma once
 
 #include <boost/multiprecision/gmp.hpp>

@@ -42,12 +42,12 @@ inline double next_up(double x) {
 inline double next_down(double x) { return -next_up(-x); }
 
 /// A closed interval [lo, hi] of doubles containing one exact value.
-struct Interval {
+struct FilterInterval {
   double lo, hi;
-  friend Interval operator-(const Interval& a, const Interval& b) {
+  friend FilterInterval operator-(const FilterInterval& a, const FilterInterval& b) {
     return {next_down(a.lo - b.hi), next_up(a.hi - b.lo)};
   }
-  friend Interval operator*(const Interval& a, const Interval& b) {
+  friend FilterInterval operator*(const FilterInterval& a, const FilterInterval& b) {
     double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
     double lo = p[0], hi = p[0];
     for (double v : p) {
@@ -71,7 +71,7 @@ inline bool exact_double_fraction(const SmallRational& x) {
 }
 /// An interval containing x (precondition: exact_double_fraction(x), so n
 /// and d are exact doubles and n / d is one rounding away from x).
-inline Interval enclose(const SmallRational& x) {
+inline FilterInterval enclose(const SmallRational& x) {
   double n = static_cast<double>(x.small_num());
   if (x.small_den() == 1) return {n, n};
   double q = n / static_cast<double>(x.small_den());
@@ -96,8 +96,8 @@ inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRationa
   }
   if (exact_double_fraction(a.x) && exact_double_fraction(a.y) && exact_double_fraction(b.x) &&
       exact_double_fraction(b.y) && exact_double_fraction(c.x) && exact_double_fraction(c.y)) {
-    Interval ax = enclose(a.x), ay = enclose(a.y);
-    Interval det = (enclose(b.x) - ax) * (enclose(c.y) - ay) - (enclose(b.y) - ay) * (enclose(c.x) - ax);
+    FilterInterval ax = enclose(a.x), ay = enclose(a.y);
+    FilterInterval det = (enclose(b.x) - ax) * (enclose(c.y) - ay) - (enclose(b.y) - ay) * (enclose(c.x) - ax);
     if (det.finite()) {
       if (det.lo > 0) return 1;
       if (det.hi < 0) return -1;

@@ -91,18 +91,18 @@ class SmallRational {
       if (a.d_ == 1 && b.d_ == 1) return from_int128(static_cast<__int128>(a.n_) + b.n_, 1, a, b, op_add);
       return add_small(a.n_, a.d_, b.n_, b.d_, a, b, op_add);
     }
-    return SmallRational(a.to_mpq() + b.to_mpq());
+    return in_mpq(a, b, op_add);
   }
   friend SmallRational operator-(const SmallRational& a, const SmallRational& b) {
     if (!a.big_ && !b.big_) {
       if (a.d_ == 1 && b.d_ == 1) return from_int128(static_cast<__int128>(a.n_) - b.n_, 1, a, b, op_sub);
       return add_small(a.n_, a.d_, -b.n_, b.d_, a, b, op_sub);
     }
-    return SmallRational(a.to_mpq() - b.to_mpq());
+    return in_mpq(a, b, op_sub);
   }
   friend SmallRational operator*(const SmallRational& a, const SmallRational& b) {
     if (!a.big_ && !b.big_) return mul_small(a.n_, a.d_, b.n_, b.d_, a, b, op_mul);
-    return SmallRational(a.to_mpq() * b.to_mpq());
+    return in_mpq(a, b, op_mul);
   }
   friend SmallRational operator/(const SmallRational& a, const SmallRational& b) {
     if (b.is_zero()) throw std::overflow_error("Division by zero.");  // as mpq_rational
@@ -111,7 +111,7 @@ class SmallRational {
       std::int64_t bn = b.n_ < 0 ? -b.d_ : b.d_, bd = b.n_ < 0 ? -b.n_ : b.n_;
       return mul_small(a.n_, a.d_, bn, bd, a, b, op_div);
     }
-    return SmallRational(a.to_mpq() / b.to_mpq());
+    return in_mpq(a, b, op_div);
   }
   SmallRational& operator+=(const SmallRational& b) { return *this = *this + b; }
   SmallRational& operator-=(const SmallRational& b) { return *this = *this - b; }
@@ -171,6 +171,10 @@ class SmallRational {
   /// n/d reduced (d > 0); the mpq recomputation when it does not fit.
   static SmallRational from_int128(__int128 n, __int128 d, const SmallRational& a, const SmallRational& b, Op op) {
     if (fits(n) && d <= max) return raw(static_cast<std::int64_t>(n), static_cast<std::int64_t>(d));
+    return in_mpq(a, b, op);
+  }
+  /// a op b computed in mpq (an operand big, or a result beyond 64 bits).
+  [[gnu::noinline, gnu::cold]] static SmallRational in_mpq(const SmallRational& a, const SmallRational& b, Op op) {
     Rational qa = a.to_mpq(), qb = b.to_mpq();
     switch (op) {
       case op_add: return SmallRational(Rational(qa + qb));

@@ -14,7 +14,6 @@
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
 #include "dexrot/polygon.hpp"
-#include "dexrot/small_rational.hpp"
 #include "dexrot/vec2.hpp"
 
 #include <nlohmann/json.hpp>
@@ -25,7 +24,12 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
+
+namespace dexrot {
+class SmallRational;
+}
 
 namespace dexrot::io {
 
@@ -126,7 +130,13 @@ template <class FT>
 nlohmann::json to_json(const FT& x) {
   return to_text(x);
 }
-inline nlohmann::json to_json(const SmallRational& x) { return x.text(); }
+/// The same for SmallRational (small_rational.hpp; declared here only, so
+/// that this header does not pull it in).
+template <class FT>
+  requires std::is_same_v<FT, SmallRational>
+nlohmann::json to_json(const FT& x) {
+  return x.text();
+}
 
 /// A point or vector as [x, y].
 template <class FT>
