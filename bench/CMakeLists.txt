@@ -10,4 +10,5 @@ target_link_libraries(robust_bench PRIVATE dexrot::core benchmark::benchmark_mai
 # Every op of the oracle's hot path on mpq, cpp_rational, SmallRational, CGAL
 # Epeck and double, plus the oracle end to end (README.md, "Speed").
 add_executable(side_by_side side_by_side.cpp)
-target_link_libraries(side_by_side PRIVATE dexrot::support dexrot::io benchmark::benchmark_main)
+target_link_libraries(side_by_side PRIVATE dexrot::io CGAL::CGAL PkgConfig::DEXROT_MPFR PkgConfig::DEXROT_GMP
+                      benchmark::benchmark_main)
