@@ -3,7 +3,8 @@
 // grip validation, the pose at t, G, X, sP, sQ), track (motion plus Lemma 2's
 // tracking state) and orientation (ordinary and degenerate inputs) on
 // mpq_rational, cpp_rational, SmallRational (the oracle's default), CGAL's
-// Epeck and plain double (the core templates instantiated on double: the
+// Epeck (orientation only: the core templates on Epeck::FT meet an ambiguous
+// square(), CGAL's and ours, by argument-dependent lookup) and plain double (the core templates instantiated on double: the
 // foil, never used for an answer); then the oracle end to end, one JSON line
 // in, one JSON line out, per backend.
 #include <CGAL/boost_mp.h>  // number-type traits for Boost.Multiprecision (NOTES.md)
@@ -178,13 +179,11 @@ BENCHMARK(BM_motion<double>)->Name("motion/double");
 BENCHMARK(BM_motion<SmallRational>)->Name("motion/fast");
 BENCHMARK(BM_motion<Rational>)->Name("motion/mpq");
 BENCHMARK(BM_motion<CppRational>)->Name("motion/cpp");
-BENCHMARK(BM_motion<EFT>)->Name("motion/epeck");
 
 BENCHMARK(BM_track<double>)->Name("track/double");
 BENCHMARK(BM_track<SmallRational>)->Name("track/fast");
 BENCHMARK(BM_track<Rational>)->Name("track/mpq");
 BENCHMARK(BM_track<CppRational>)->Name("track/cpp");
-BENCHMARK(BM_track<EFT>)->Name("track/epeck");
 
 BENCHMARK(BM_orientation<double>)->Name("orientation/double")->ArgName("degenerate")->Arg(0)->Arg(1);
 BENCHMARK(BM_orientation<SmallRational>)->Name("orientation/fast")->ArgName("degenerate")->Arg(0)->Arg(1);

@@ -5,6 +5,7 @@
 
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/small_rational.hpp"
 #include "dexrot/support/claims.hpp"
 #include "dexrot/tracking.hpp"
 
