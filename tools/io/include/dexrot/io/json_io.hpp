@@ -25,7 +25,12 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
+
+namespace dexrot {
+class SmallRational;
+}
 
 namespace dexrot::io {
 
@@ -130,6 +135,13 @@ template <class FT>
   requires boost::multiprecision::is_number<FT>::value
 nlohmann::json to_json(const FT& x) {
   return to_text(x);
+}
+/// The same for SmallRational (small_rational.hpp; declared here only, so
+/// that this header does not pull it in).
+template <class FT>
+  requires std::is_same_v<FT, SmallRational>
+nlohmann::json to_json(const FT& x) {
+  return x.text();
 }
 
 /// A point or vector as [x, y].
