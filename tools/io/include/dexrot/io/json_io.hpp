@@ -289,6 +289,12 @@ template <class FT>
 void append_json(std::string& out, const FT& x) {
   append_json_string(out, to_text(x));
 }
+/// The same for SmallRational (declared only, as for to_json).
+template <class FT>
+  requires std::is_same_v<FT, SmallRational>
+void append_json(std::string& out, const FT& x) {
+  append_json_string(out, x.text());
+}
 
 template <class FT>
 void append_json(std::string& out, const Vec2<FT>& p) {
