@@ -5,10 +5,19 @@ add_library(dexrot::io ALIAS dexrot_io)
 target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
 
+# dexrot draw (tools/dexrot/draw.cpp, the entry, and its pieces in dexrot/draw/):
+# exact to decimal, text, the scene model, one builder file per op group (as
+# io/ops_*.cpp), framing and clipping, the SVG writer.
+set(DEXROT_DRAW_SOURCES
+    dexrot/draw.cpp dexrot/draw/decimal.cpp dexrot/draw/text.cpp dexrot/draw/scene.cpp
+    dexrot/draw/ops_motion.cpp dexrot/draw/ops_blocking.cpp dexrot/draw/ops_containing.cpp
+    dexrot/draw/ops_friction.cpp dexrot/draw/ops_gait.cpp dexrot/draw/ops_robust.cpp
+    dexrot/draw/frame.cpp dexrot/draw/svg.cpp)
+
 if(DEXROT_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   # The command line parse and the drawings, apart from main (fuzz/verify_args.cpp, fuzz/draw_input.cpp).
-  add_library(dexrot_cli STATIC dexrot/cli.cpp dexrot/draw.cpp)
+  add_library(dexrot_cli STATIC dexrot/cli.cpp ${DEXROT_DRAW_SOURCES})
   target_include_directories(dexrot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
   target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
   add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
@@ -22,7 +31,7 @@ if(DEXROT_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
   # dexrot draw: SVG pictures of queries and of every corpus entry.
-  add_executable(draw_test dexrot/draw_test.cpp dexrot/draw.cpp)
+  add_executable(draw_test dexrot/draw_test.cpp ${DEXROT_DRAW_SOURCES})
   target_link_libraries(draw_test PRIVATE dexrot::io GTest::gtest_main)
   target_compile_definitions(draw_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
   gtest_discover_tests(draw_test DISCOVERY_TIMEOUT 60)
