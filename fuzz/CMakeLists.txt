@@ -29,12 +29,18 @@ if(NOT TARGET dexrot::support)
   return()  # neither tools, tests nor fuzzing: nothing here is built
 endif()
 
+# dexrot_float_foil: the core's templates instantiated on double
+# (float_kernel.hpp), the one kernel the float foil runs; nothing else.
+add_library(dexrot_float_foil STATIC float_kernel.cpp)
+target_include_directories(dexrot_float_foil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dexrot_float_foil PUBLIC dexrot::core)
+
 # What the harnesses share (bytes -> instances, findings, the double foil).
 add_library(dexrot_fuzz_support STATIC harness.cpp float_model.cpp)
 target_include_directories(dexrot_fuzz_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/third_party)  # FuzzedDataProvider.h (LLVM), also for g++ builds
-target_link_libraries(dexrot_fuzz_support PUBLIC dexrot::support dexrot::io)
+target_link_libraries(dexrot_fuzz_support PUBLIC dexrot::support dexrot::io PRIVATE dexrot_float_foil)
 
 if(DEXROT_FUZZ)
   if(DEXROT_FUZZ_ENGINE STREQUAL "")
@@ -42,7 +48,7 @@ if(DEXROT_FUZZ)
     # Coverage for the engine in the libraries the harnesses drive (OSS-Fuzz
     # puts -fsanitize=fuzzer-no-link into CXXFLAGS itself). The harnesses and
     # libraries get the sanitizers from CMAKE_CXX_FLAGS (preset `fuzz`).
-    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support dexrot_cli)
+    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support dexrot_float_foil dexrot_cli)
       if(TARGET ${lib})
         target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
       endif()

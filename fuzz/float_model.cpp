@@ -1,6 +1,8 @@
 // float_model.cpp - exact decisions (core) against plain double ones; see float_model.hpp.
 #include "float_model.hpp"
 
+#include "float_kernel.hpp"
+
 #include "dexrot/events.hpp"
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
@@ -24,18 +26,13 @@ using io::to_json;
 
 namespace {
 
-// =================================================== the double implementation
+// ============================================ the double implementation
+//
+// The core's templates on double (float_kernel.hpp), fed the query as a
+// double program reads it. Only the events' root finding is written here (the
+// core's roots are surds, see float_kernel.hpp).
 
-struct DV {
-  double x = 0, y = 0;
-};
-DV operator+(DV a, DV b) { return {a.x + b.x, a.y + b.y}; }
-DV operator-(DV a, DV b) { return {a.x - b.x, a.y - b.y}; }
-DV operator-(DV a) { return {-a.x, -a.y}; }
-DV operator*(double k, DV a) { return {k * a.x, k * a.y}; }
-double dot(DV a, DV b) { return a.x * b.x + a.y * b.y; }
-double cross(DV a, DV b) { return a.x * b.y - a.y * b.x; }
-int sgn(double v) { return (0.0 < v) - (v < 0.0); }
+using DV = Vec2<double>;
 
 /// A rational of the query as a double implementation reads it: "p/q" as
 /// strtod(p) / strtod(q), "0.125" by strtod, integers as they are.
@@ -50,104 +47,43 @@ double num(const json& v) {
 }
 DV point(const json& v) { return {num(v.at(0)), num(v.at(1))}; }
 
-struct DPolygon {
+/// The query's polygon read in double. The exact core validated it; the
+/// rounded copy is taken as it is (a double program checks nothing more).
+ConvexPolygon<double> dpolygon(const json& q) {
   std::vector<DV> v;
-  DV vertex(std::size_t i) const { return v[i % v.size()]; }
-  DV dir(std::size_t i) const { return vertex(i + 1) - vertex(i); }
-  DV normal(std::size_t i) const {
-    DV d = dir(i);
-    return {d.y, -d.x};
-  }
-  double param(std::size_t i, DV p) const {
-    DV d = dir(i);
-    return dot(p - vertex(i), d) / dot(d, d);
-  }
-};
-DPolygon dpolygon(const json& q) {
-  DPolygon p;
-  for (const auto& x : q.at("polygon")) p.v.push_back(point(x));
-  return p;
+  for (const auto& x : q.at("polygon")) v.push_back(point(x));
+  return ConvexPolygon<double>(std::move(v), unvalidated);
 }
-
-/// Intersection of the lines p + s d and q + s e.
-DV intersect(DV p, DV d, DV q, DV e) { return p + (cross(q - p, e) / cross(d, e)) * d; }
-/// Foot of p on the line a + s d.
-DV foot(DV p, DV a, DV d) { return a + (dot(p - a, d) / dot(d, d)) * d; }
-
-struct DRot {
-  double c = 1, s = 0;
-  DV apply(DV v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
-};
-DRot drot(double t) {
-  double d = 1 + t * t;
-  return {(1 - t * t) / d, 2 * t / d};
+std::size_t edge_index(const json& q, const char* name) { return q.at(name).get<std::size_t>(); }
+Grip<double> dgrip(const json& q) {
+  return Grip<double>(dpolygon(q), edge_index(q, "i"), edge_index(q, "j"), point(q.at("P")), point(q.at("Q")), unvalidated);
 }
 
 /// Lemma 1 and the pusher in double: pose, G, M, torque, force-line determinant.
 struct DPusher {
-  DV G, M, C;
+  DV G, M;
   double torque = 0, det = 0;
   bool concurrent = false;
 };
 
 DPusher dpusher(const json& q) {
-  DPolygon poly = dpolygon(q);
-  auto i = q.at("i").get<std::size_t>(), j = q.at("j").get<std::size_t>(), k = q.at("k").get<std::size_t>();
-  DV P = point(q.at("P")), Qp = point(q.at("Q"));
-  DRot R = drot(num(q.at("t")));
-  DV ni = poly.normal(i), nj = poly.normal(j);
-  DV a = R.apply(ni), b = R.apply(nj);
-  double r1 = dot(a, P) - dot(ni, poly.vertex(i)), r2 = dot(b, Qp) - dot(nj, poly.vertex(j));
-  double det = cross(a, b);
-  DV u{(r1 * b.y - r2 * a.y) / det, (a.x * r2 - b.x * r1) / det};
+  Grip<double> g = dgrip(q);
+  const std::size_t k = edge_index(q, "k");
+  Pose<double> pose = g.pose_at(num(q.at("t")));
+  DV C_body = g.polygon().edge_point(k, num(q.at("sC")));
   DPusher out;
-  out.G = intersect(P, a, Qp, b);
-  DV dk = R.apply(poly.dir(k));
-  out.M = foot(out.G, R.apply(poly.vertex(k)) + u, dk);
-  double sC = num(q.at("sC"));
-  out.C = R.apply(poly.vertex(k) + sC * poly.dir(k)) + u;
-  DV nk = R.apply(poly.normal(k));
-  out.torque = cross(out.C - out.G, -nk);
-  // is_concurrent (vec2.hpp) in double: rows (n.x, n.y, n . point), n = perp(dir).
-  auto row = [](DV point, DV dir) {
-    DV n{-dir.y, dir.x};
-    return std::array<double, 3>{n.x, n.y, dot(n, point)};
-  };
-  auto r0 = row(P, a), q1 = row(Qp, b), q2 = row(out.C, nk);
-  out.det = r0[0] * (q1[1] * q2[2] - q1[2] * q2[1]) - r0[1] * (q1[0] * q2[2] - q1[2] * q2[0]) +
-            r0[2] * (q1[0] * q2[1] - q1[1] * q2[0]);
-  // P's and Q's force lines are never parallel (e_i, e_j are not), so det = 0 decides.
-  out.concurrent = out.det == 0;
+  out.G = g.grip_centre(pose);
+  out.M = tracking_foot(g, k, pose);
+  out.torque = pusher_torque(g, k, C_body, pose);
+  Line2<double> f3{pose.to_plane(C_body), pose.direction_to_plane(g.polygon().outward_normal(k))};
+  out.det = concurrency_determinant(g.force_line_P(pose), g.force_line_Q(pose), f3);
+  out.concurrent = force_lines_concurrent(g, k, C_body, pose);
   return out;
 }
 
-/// r2_interval (regions.hpp) in double.
-struct DRegion {
-  bool nonempty = false;
-  double lo = 0, hi = 1;
-};
-DRegion dregion(const json& q) {
-  DPolygon poly = dpolygon(q);
-  auto i = q.at("i").get<std::size_t>(), j = q.at("j").get<std::size_t>(), k = q.at("k").get<std::size_t>();
-  DRegion r;
-  for (std::size_t m : {i, k}) {
-    DV dm = poly.dir(m);
-    double len2 = dot(dm, dm);
-    double f0 = dot(poly.vertex(j) - poly.vertex(m), dm) / len2;
-    double f1 = dot(poly.dir(j), dm) / len2;
-    int s1 = sgn(f1);
-    if (s1 == 0) {
-      if (!(sgn(f0) >= 0 && sgn(f0 - 1) <= 0)) return r;
-      continue;
-    }
-    double a = -f0 / f1, b = (1 - f0) / f1;
-    if (s1 < 0) std::swap(a, b);
-    if (r.lo < a) r.lo = a;
-    if (b < r.hi) r.hi = b;
-    if (r.hi < r.lo) return r;
-  }
-  r.nonempty = true;
-  return r;
+/// r2_interval (regions.hpp) in double; nullopt: empty.
+std::optional<ParameterInterval<double>> dregion(const json& q) {
+  return r2_interval(dpolygon(q), edge_index(q, "i"), edge_index(q, "j"), edge_index(q, "k"));
 }
 
 /// One event candidate of the double implementation.
@@ -158,55 +94,46 @@ struct DEvent {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// all_candidate_events (events.hpp) in double: the same forms, roots and
-/// sign tests; NaN candidates (a 0/0) are dropped, as no comparison picks them.
+/// all_candidate_events (events.hpp) in double: the core's contact forms, and
+/// the same roots and sign tests (detail::side_after) with sqrt for the surds;
+/// NaN candidates (a 0/0) are dropped, as no comparison picks them.
 std::vector<DEvent> devents(const json& q) {
-  DPolygon poly = dpolygon(q);
-  auto i = q.at("i").get<std::size_t>(), j = q.at("j").get<std::size_t>(), k = q.at("k").get<std::size_t>();
-  DV P = point(q.at("P")), Qp = point(q.at("Q"));
+  Grip<double> g = dgrip(q);
+  const ConvexPolygon<double>& poly = g.polygon();
   const int sigma = q.at("sense") == "ccw" ? 1 : -1;
-  // contact_forms: each parameter is alpha + beta cos + gamma sin.
-  DV di = poly.dir(i), dj = poly.dir(j);
-  DV X = intersect(poly.vertex(i), di, poly.vertex(j), dj);
-  auto params = [&](DV v) {
-    double D = cross(di, dj);
-    double lP = cross(v, dj) / D, lQ = cross(v, di) / D;
-    DV p = X + lP * di, qq = X + lQ * dj;
-    DV G = intersect(p, poly.normal(i), qq, poly.normal(j));
-    return std::array<double, 3>{poly.param(i, p), poly.param(j, qq), poly.param(k, foot(G, poly.vertex(k), poly.dir(k)))};
-  };
-  DV w = P - Qp, w_perp{w.y, -w.x};
-  auto f0 = params({0, 0}), fc = params(w), fs = params(w_perp);
+  ContactForms<double> forms = contact_forms(g, edge_index(q, "k"));
   std::vector<DEvent> out;
+  // blocked_candidate: z = (Q - P) * conj(n), t = (|z| - z.x) / z.y.
   auto blocked = [&](const char* name, DV n) {
-    DV PQ = Qp - P;
+    DV PQ = g.Q() - g.P();
     DV z{dot(PQ, n), cross(n, PQ)};
     if (z.y == 0) return out.push_back({name, sigma * kInf});
-    if (sgn(z.y) != sigma) z = -z;
+    if (sign_of(z.y) != sigma) z = -z;
     out.push_back({name, (std::sqrt(z.x * z.x + z.y * z.y) - z.x) / z.y});
   };
-  blocked("blocked_j", poly.normal(i));
-  blocked("blocked_i", poly.normal(j));
-  const char* contact_names[] = {"leaves_P", "leaves_Q", "leaves_R"};
-  auto side_after = [&](int d1, int d2) { return d1 != 0 ? d1 * sigma : d2; };
+  blocked("blocked_j", poly.outward_normal(g.i()));
+  blocked("blocked_i", poly.outward_normal(g.j()));
+  const std::pair<const TrigForm<double>*, const char*> contacts[] = {
+      {&forms.s_P, "leaves_P"}, {&forms.s_Q, "leaves_Q"}, {&forms.s_M, "leaves_R"}};
+  auto side_after = [&](int d1, int d2) { return detail::side_after(d1, d2, sigma); };
   auto along = [&](double a, double b) { return sigma > 0 ? a < b : b < a; };
-  for (int m = 0; m < 3; ++m) {
-    double alpha = f0[m], beta = fc[m] - f0[m], gamma = fs[m] - f0[m];
+  // leave_candidate, with quadratic_roots in double.
+  for (const auto& [f, name] : contacts) {
     std::optional<double> best;
     auto offer = [&](double t) {
       if (!best || along(t, *best)) best = t;
     };
     for (int K = 0; K <= 1; ++K) {
       const int outward = K == 0 ? -1 : 1;
-      double a = alpha - beta - K, b = 2 * gamma, c = alpha + beta - K;
-      int d2 = sgn(alpha - K);
-      if (sgn(c) == 0 && side_after(sgn(gamma), d2) == outward) {
+      double a = f->alpha - f->beta - K, b = 2 * f->gamma, c = f->alpha + f->beta - K;
+      int d2 = sign_of(f->alpha - K);
+      if (sign_of(c) == 0 && side_after(sign_of(f->gamma), d2) == outward) {
         offer(0);
         continue;
       }
       std::vector<std::pair<double, int>> roots;  // value, slope sign
-      if (sgn(a) == 0) {
-        if (sgn(b) != 0) roots.push_back({-c / b, sgn(b)});
+      if (sign_of(a) == 0) {
+        if (sign_of(b) != 0) roots.push_back({-c / b, sign_of(b)});
       } else {
         double disc = b * b - 4 * a * c;
         if (disc == 0) {
@@ -218,12 +145,12 @@ std::vector<DEvent> devents(const json& q) {
         }
       }
       for (const auto& [t, slope] : roots) {
-        if (sgn(t) != sigma) continue;
+        if (sign_of(t) != sigma) continue;
         if (side_after(slope, d2) == outward) offer(t);
       }
-      if (sgn(a) == 0 && side_after(-sgn(gamma), d2) == outward) offer(sigma * kInf);
+      if (sign_of(a) == 0 && side_after(-sign_of(f->gamma), d2) == outward) offer(sigma * kInf);
     }
-    if (best) out.push_back({contact_names[m], *best});
+    if (best) out.push_back({name, *best});
   }
   out.erase(std::remove_if(out.begin(), out.end(), [](const DEvent& e) { return std::isnan(e.t); }), out.end());
   std::stable_sort(out.begin(), out.end(), [&](const DEvent& a, const DEvent& b) { return along(a.t, b.t); });
@@ -281,21 +208,14 @@ void compare_pusher(FloatKind kind, const json& q, FloatVerdict& v) {
   TrackingState<Q> st = tracking_state(g, ek, pose);
   Q torque = pusher_torque(g, ek, C_body, pose);
   bool concurrent = force_lines_concurrent(g, ek, C_body, pose);
-  // The same determinant as is_concurrent, exactly, for the witness.
-  Line2<Q> f1 = g.force_line_P(pose), f2 = g.force_line_Q(pose);
+  // The determinant is_concurrent decides by, exactly, for the witness.
   Line2<Q> f3{pose.to_plane(C_body), pose.direction_to_plane(g.polygon().outward_normal(ek))};
-  auto row = [](const Line2<Q>& l) {
-    Vec2<Q> n = perp_ccw(l.dir);
-    return std::array<Q, 3>{n.x, n.y, dot(n, l.point)};
-  };
-  auto r0 = row(f1), r1 = row(f2), r2 = row(f3);
-  Q det = r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0]) +
-          r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]);
+  Q det = concurrency_determinant(g.force_line_P(pose), g.force_line_Q(pose), f3);
   v.valid = true;
   DPusher d = dpusher(q);
   if (kind == FloatKind::rotation_sense) {
     v.exact = {{"decision", sense_word(sign_of(torque))}, {"torque", to_text(torque)}};
-    v.dbl = {{"decision", sense_word(sgn(d.torque))}, {"torque", dnum(d.torque)}};
+    v.dbl = {{"decision", sense_word(sign_of(d.torque))}, {"torque", dnum(d.torque)}};
     v.off = {{"torque", dnum(error_of(d.torque, torque))}};
   } else {
     v.exact = {{"decision", concurrent ? "concurrent" : "not_concurrent"}, {"det", to_text(det)}};
@@ -317,17 +237,17 @@ void compare_region(const json& q, FloatVerdict& v) {
   auto iv = r2_interval(poly, io::index_field(q, "i"), io::index_field(q, "j"), io::index_field(q, "k"));
   bool exists = iv && iv->lo < iv->hi;
   v.valid = true;
-  DRegion d = dregion(q);
-  bool dexists = d.nonempty && d.lo < d.hi;
+  auto d = dregion(q);
+  bool dexists = d && d->lo < d->hi;
   v.exact = {{"decision", exists ? "exists" : "none"},
              {"r2_params", iv ? json::array({to_text(iv->lo), to_text(iv->hi)}) : json()}};
   v.dbl = {{"decision", dexists ? "exists" : "none"},
-           {"r2_params", d.nonempty ? json::array({dnum(d.lo), dnum(d.hi)}) : json()}};
+           {"r2_params", d ? json::array({dnum(d->lo), dnum(d->hi)}) : json()}};
   // How far off the double interval's length was (an empty interval has no length).
-  if (iv && d.nonempty) {
-    v.off = {{"lo", dnum(error_of(d.lo, iv->lo))},
-             {"hi", dnum(error_of(d.hi, iv->hi))},
-             {"length_double", dnum(d.hi - d.lo)},
+  if (iv && d) {
+    v.off = {{"lo", dnum(error_of(d->lo, iv->lo))},
+             {"hi", dnum(error_of(d->hi, iv->hi))},
+             {"length_double", dnum(d->hi - d->lo)},
              {"length_exact", to_text(Q(iv->hi - iv->lo))}};
   } else {
     v.off = {{"note", iv ? "the double interval is empty" : "the exact interval is empty"}};

@@ -6,9 +6,11 @@
 // algorithms would do: read "p/q" as double(p)/double(q), run the same
 // constructions and formulas in IEEE double (no tolerances, no fused
 // multiply-add, no transcendental function in a decision), and decide by the
-// same sign tests against 0. Every disagreement is a finding about floating
-// point, not about dexrot: the exact answer is the truth. It lives only here
-// (fuzz/); core/ has no floating point.
+// same sign tests against 0. It is the core's own templates instantiated on
+// double (float_kernel.hpp); only the events' surd roots are taken by sqrt
+// here. Every disagreement is a finding about floating point, not about
+// dexrot: the exact answer is the truth. It lives only here (fuzz/); core/
+// has no floating point.
 //
 // Decision kinds (claim IDs of corpus/counterexamples/float.*):
 //   float.rotation_sense  sign of the pusher's torque about G (C2.1):

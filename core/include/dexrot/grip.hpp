@@ -72,6 +72,11 @@ class Grip {
     if (!poly.on_edge(j_, Q_)) throw InputError(ErrorCode::not_on_edge, "Q is not on the closed edge e_j");
   }
 
+  /// Unchecked, as ConvexPolygon(vertices, unvalidated): a rounded copy of a
+  /// grip already validated exactly (P, Q may be off their rounded edges).
+  Grip(const ConvexPolygon<FT>& poly, std::size_t i, std::size_t j, Point2<FT> P, Point2<FT> Q, Unvalidated)
+      : poly_(poly), i_(i), j_(j), P_(std::move(P)), Q_(std::move(Q)) {}
+
   const ConvexPolygon<FT>& polygon() const { return poly_; }
   std::size_t i() const { return i_; }
   std::size_t j() const { return j_; }

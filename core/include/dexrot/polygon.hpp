@@ -12,6 +12,10 @@
 
 namespace dexrot {
 
+/// Tag of the constructors that skip validation (ConvexPolygon, Grip); see there.
+struct Unvalidated {};
+inline constexpr Unvalidated unvalidated{};
+
 template <class FT>
 class ConvexPolygon {
  public:
@@ -20,6 +24,11 @@ class ConvexPolygon {
   /// not_ccw (a strictly convex clockwise polygon) or not_convex (anything
   /// else: a reflex vertex, a self-intersecting or multiply-winding outline).
   explicit ConvexPolygon(std::vector<Point2<FT>> vertices) : v_(std::move(vertices)) { validate(); }
+  /// Takes the vertices as given, unchecked: only for a copy over another
+  /// number type of a polygon already validated exactly (the floating-point
+  /// foil, fuzz/float_kernel.hpp, runs these templates on a rounded copy,
+  /// whose strict orientation tests rounding may break). Every input is validated.
+  ConvexPolygon(std::vector<Point2<FT>> vertices, Unvalidated) : v_(std::move(vertices)) {}
 
   std::size_t size() const { return v_.size(); }
   const std::vector<Point2<FT>>& vertices() const { return v_; }

@@ -91,19 +91,26 @@ FT squared_distance(const Point2<FT>& p, const Line2<FT>& l) {
   return square(cross(l.dir, p - l.point)) / squared_length(l.dir);
 }
 
-/// True iff the three lines pass through one common point (none parallel to
-/// another is not required: two parallel distinct lines are never concurrent).
+/// The 3x3 determinant of the lines as rows (n.x, n.y, n . point), n =
+/// perp(dir), i.e. n.x X + n.y Y = k: zero iff the lines are concurrent or
+/// two are parallel (is_concurrent decides which; the foils print it).
 template <class FT>
-bool is_concurrent(const Line2<FT>& a, const Line2<FT>& b, const Line2<FT>& c) {
-  // Lines as n.x * X + n.y * Y = k with n = perp(dir); concurrent iff the
-  // 3x3 determinant vanishes and at least two of them meet.
+FT concurrency_determinant(const Line2<FT>& a, const Line2<FT>& b, const Line2<FT>& c) {
   auto row = [](const Line2<FT>& l) {
     Vec2<FT> n = perp_ccw(l.dir);
     return std::array<FT, 3>{n.x, n.y, dot(n, l.point)};
   };
   auto r0 = row(a), r1 = row(b), r2 = row(c);
-  FT det = r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0]) +
-           r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]);
+  return r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0]) +
+         r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]);
+}
+
+/// True iff the three lines pass through one common point (none parallel to
+/// another is not required: two parallel distinct lines are never concurrent).
+template <class FT>
+bool is_concurrent(const Line2<FT>& a, const Line2<FT>& b, const Line2<FT>& c) {
+  // Concurrent iff the determinant vanishes and at least two of them meet.
+  FT det = concurrency_determinant(a, b, c);
   if (sign_of(det) != 0) return false;
   bool ab = sign_of(cross(a.dir, b.dir)) != 0, ac = sign_of(cross(a.dir, c.dir)) != 0,
        bc = sign_of(cross(b.dir, c.dir)) != 0;
