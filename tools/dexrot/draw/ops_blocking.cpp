@@ -218,34 +218,25 @@ Picture draw_decide(const json& q) {
   Picture pic;
   Panel panel;
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
-  RegionGraph<Q> graph(poly);
-  auto cycle = graph.find_cycle();
+  const Decision<Q> d = decide(RegionGraph<Q>(poly));
   add_reference_polygon(panel, poly);
   pic.legend.push_back({"area:ref", legend_ref});
   auto& val = pic.values;
   val.push_back("polygon = " + polygon_text(poly) + "   n = " + std::to_string(poly.size()));
-  val.push_back(std::string("robust: ") + (cycle.empty() ? "false (Lemma 5's link graph has no cycle)"
-                                                         : "true (Lemma 5's link graph has a cycle)"));
-  val.push_back("triples with blocking regions: " + std::to_string(graph.nodes().size()));
-  if (!cycle.empty()) {
+  val.push_back(std::string("robust: ") + (d.robust ? "true (Lemma 5's link graph has a cycle)"
+                                                    : "false (Lemma 5's link graph has no cycle)"));
+  val.push_back("triples with blocking regions: " + std::to_string(d.triples));
+  if (d.robust) {
     std::string c;
-    for (const auto& t : cycle) c += triple_text(t) + " -> ";
-    val.push_back("cycle: " + c + triple_text(cycle.front()));
+    for (const auto& t : d.cycle) c += triple_text(t) + " -> ";
+    val.push_back("cycle: " + c + triple_text(d.cycle.front()));
   }
-  std::size_t max_iterations = 0;
-  bool walk_shown = false;
-  for (const auto& [t, r] : graph.nodes()) {
-    auto w = graph.walk(t);
-    if (!w.repeated) continue;
-    max_iterations = std::max(max_iterations, w.iterations);
-    if (!walk_shown) {
-      std::string c;
-      for (const auto& x : w.chain) c += (c.empty() ? "" : " -> ") + triple_text(x);
-      val.push_back("choice-rule walk (first robust start): " + c + "   iterations = " + std::to_string(w.iterations));
-      walk_shown = true;
-    }
+  if (const auto& w = d.first_repeating_walk) {
+    std::string c;
+    for (const auto& x : w->chain) c += (c.empty() ? "" : " -> ") + triple_text(x);
+    val.push_back("choice-rule walk (first robust start): " + c + "   iterations = " + std::to_string(w->iterations));
   }
-  val.push_back("max_iterations over all starts whose walk repeats = " + std::to_string(max_iterations));
+  val.push_back("max_iterations over all starts whose walk repeats = " + std::to_string(d.max_iterations));
   pic.panels.push_back(std::move(panel));
   return pic;
 }
