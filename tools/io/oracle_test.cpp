@@ -3,6 +3,7 @@
 // class, and the JSON Lines stream.
 #include "dexrot/force_closure.hpp"
 #include "dexrot/io/json_io.hpp"
+#include "dexrot/small_rational.hpp"
 #include "dexrot/io/oracle.hpp"
 
 #include <gtest/gtest.h>
@@ -876,7 +877,7 @@ TEST(GripCache, InterleavedRepeatsChangesAndErrorsGiveTheUncachedAnswers) {
   };
   struct Case {
     std::string line, code;  // code: "" for an answer, else the error code
-    std::size_t hits, misses;  // cached_grip<Rational> counts this line adds
+    std::size_t hits, misses;  // cached_grip<SmallRational> (the default backend) counts this line adds
   };
   const std::vector<Case> cases = {
       {line("motion", grip, R"("t":"1/5")"), "", 0, 1},
@@ -900,7 +901,7 @@ TEST(GripCache, InterleavedRepeatsChangesAndErrorsGiveTheUncachedAnswers) {
       {line("motion", grip, R"("t":"1/5")"), "", 1, 0},
   };
   std::thread([&] {  // a thread of its own: an empty cache at the start
-    io::GripCacheCounts& counts = io::grip_cache_counts<Rational>();
+    io::GripCacheCounts& counts = io::grip_cache_counts<dexrot::SmallRational>();
     for (const Case& c : cases) {
       const io::GripCacheCounts before = counts;
       const std::string got = io::answer_line(c.line);
