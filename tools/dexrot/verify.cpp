@@ -376,6 +376,18 @@ std::string row_error(const Part& p) {
          (p.errors > 1 ? " (and " + std::to_string(p.errors - 1) + " more cases)" : "");
 }
 
+/// One row per reading from its joined part (a run and a merge both end here).
+std::vector<Row> make_rows(const std::vector<const Claim*>& selected, std::vector<Part> parts) {
+  std::vector<Row> rows(selected.size());
+  for (std::size_t r = 0; r < selected.size(); ++r) {
+    rows[r].claim = selected[r];
+    rows[r].part = std::move(parts[r]);
+    rows[r].verdict = row_verdict(*selected[r], rows[r].part);
+    rows[r].error = row_error(rows[r].part);
+  }
+  return rows;
+}
+
 struct Finish {
   std::uint64_t seed = 0;
   std::size_t cases = 0;
@@ -681,13 +693,7 @@ int run_verify(const VerifyOptions& opts) {
     return 0;
   }
 
-  std::vector<Row> rows(selected.size());
-  for (std::size_t r = 0; r < selected.size(); ++r) {
-    rows[r].claim = selected[r];
-    rows[r].part = std::move(parts[r]);
-    rows[r].verdict = row_verdict(*selected[r], rows[r].part);
-    rows[r].error = row_error(rows[r].part);
-  }
+  std::vector<Row> rows = make_rows(selected, std::move(parts));
   Finish f;
   f.seed = opts.seed;
   f.cases = opts.cases;
@@ -823,16 +829,10 @@ int run_merge(const MergeOptions& opts) {
   }
   if (!usable_dirs(opts.report_dir, opts.corpus_dir, who)) return 2;
   if (!opts.corpus_dir.empty() && !clear_corpus(opts.corpus_dir, selected, who)) return 2;
-  std::vector<Row> rows(selected.size());
+  std::vector<Row> rows = make_rows(selected, std::move(parts));
   json shard_times = json::array();
   for (const Shard& s : shards)
     shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file}, {"wall_seconds", s.doc.value("wall_seconds", 0.0)}});
-  for (std::size_t r = 0; r < selected.size(); ++r) {
-    rows[r].claim = selected[r];
-    rows[r].part = std::move(parts[r]);
-    rows[r].verdict = row_verdict(*selected[r], rows[r].part);
-    rows[r].error = row_error(rows[r].part);
-  }
   Finish f;
   f.seed = seed;
   f.cases = cases;
