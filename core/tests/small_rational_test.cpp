@@ -199,5 +199,99 @@ TEST(FilteredOrientation, AgreesWithExactOnRandomPoints) {
   }
 }
 
+/// True when orientation(a, b, c) reaches the 512-bit stage or the filter
+/// (interval_filter.hpp): all six coordinates small, not all integers below
+/// 2^62, and some homogeneous entry |n| d' at least 2^41.
+bool beyond_int128_stages(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+  bool small = true, big_entry = false;
+  for (const auto* p : {&a, &b, &c}) {
+    small = small && p->x.is_small() && p->y.is_small();
+    if (!small) return false;
+    Rational e[3] = {Rational(p->x.small_num()) * p->y.small_den(), Rational(p->y.small_num()) * p->x.small_den(),
+                     Rational(p->x.small_den()) * p->y.small_den()};
+    for (const auto& v : e) big_entry = big_entry || abs(v) >= Rational(std::int64_t(1) << 41);
+  }
+  return big_entry;
+}
+
+TEST(FilteredOrientation, ExactAtThe64BitBoundaries) {
+  // Points (x0 + t kx) / Dx, (y0 + t ky) / Dy for t = 0, 1, s: exactly
+  // collinear (affine in t), with numerators up to +-INT64_MAX (reached
+  // exactly), denominators up to INT64_MAX and tiny steps k, so the
+  // homogeneous entries are near 2^126 and double's differences cancel; every
+  // other triple moves c by one unit of its last place (1 / Dy), which
+  // double cannot see. The sign must be mpq's in every case.
+  std::mt19937_64 rng(17);
+  const std::int64_t dens[] = {1, 3, kMax, kMax - 1, (1LL << 62) + 1, (1LL << 53) + 1};
+  int cases = 0, collinear = 0, double_wrong = 0, wide = 0;
+  for (int round = 0; round < 20000; ++round) {
+    auto den = [&] { return rng() % 2 ? dens[rng() % 6] : kMax - static_cast<std::int64_t>(rng() % (1ULL << 62)); };
+    std::int64_t dx = den(), dy = den();
+    std::int64_t kx = static_cast<std::int64_t>(rng() % 2001) - 1000, ky = static_cast<std::int64_t>(rng() % 2001) - 1000;
+    std::int64_t s = static_cast<std::int64_t>(rng() % 9) + 2;  // t = 0, 1, s: the extreme numerator at t = 0 or s
+    auto start = [&](std::int64_t k) {  // x0 with x0, x0 + k, x0 + s k all within +-INT64_MAX, often at the edge
+      std::int64_t span = s * (k < 0 ? -k : k);
+      switch (rng() % 3) {
+        case 0: return k <= 0 ? kMax : -kMax;                     // x0 = +-INT64_MAX
+        case 1: return k <= 0 ? -kMax + span : kMax - span;       // x0 + s k = +-INT64_MAX
+        default: return static_cast<std::int64_t>(rng() >> 2) - (std::int64_t(1) << 61);
+      }
+    };
+    std::int64_t x0 = start(kx), y0 = start(ky);
+    Rational off = round % 2 ? Rational(0) : mpq_of(rng() % 2 ? 1 : -1, dy);
+    auto a = P(mpq_of(x0, dx), mpq_of(y0, dy)), b = P(mpq_of(x0 + kx, dx), mpq_of(y0 + ky, dy));
+    auto c = P(mpq_of(x0 + s * kx, dx), mpq_of(y0 + s * ky, dy) + off);
+    int want = exact_orientation(a, b, c);
+    if (round % 2) ASSERT_EQ(want, 0) << a << b << c;
+    ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
+    ASSERT_EQ(orientation(b, c, a), want) << a << b << c;
+    ASSERT_EQ(orientation(c, b, a), -want) << a << b << c;
+    ++cases;
+    collinear += want == 0;
+    double_wrong += double_orientation(a, b, c) != want;
+    wide += beyond_int128_stages(a, b, c);
+  }
+  EXPECT_GT(collinear, cases / 3);
+  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
+  EXPECT_GT(wide, cases / 2) << "the inputs should reach the 512-bit stage";
+}
+
+TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
+  // Every coordinate from a short list of extremes (+-INT64_MAX, INT64_MIN,
+  // which is big, +-2^62, +-(2^53 + 1), their reciprocals and quotients by
+  // INT64_MAX - 1): all sign patterns and magnitudes of the entries, and many
+  // repeated points and exact collinearities.
+  std::vector<Rational> v = {Rational(0), Rational(kMax), Rational(-kMax), Rational(kMin), Rational(1LL << 62),
+                             Rational(-(1LL << 62)), Rational((1LL << 53) + 1), Rational(-(1LL << 53) - 1)};
+  for (std::size_t i = 1, n = v.size(); i < n; ++i) {
+    v.push_back(Rational(1) / v[i]);
+    v.push_back(v[i] / Rational(kMax - 1));
+  }
+  std::mt19937_64 rng(19);
+  int collinear = 0;
+  for (int round = 0; round < 50000; ++round) {
+    auto pick = [&] { return v[rng() % v.size()]; };
+    auto a = P(pick(), pick()), b = P(pick(), pick()), c = P(pick(), pick());
+    int want = exact_orientation(a, b, c);
+    ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
+    collinear += want == 0;
+  }
+  EXPECT_GT(collinear, 100);
+}
+
+TEST(FilteredOrientation, OutwardStepsEncloseTheirArgument) {
+  using filter_detail::widen_down;
+  using filter_detail::widen_up;
+  for (double r : {1.0, -1.0, 0x1p-54, -0x1p110, 3.5, -0.75}) {
+    EXPECT_GT(widen_up(r), r);
+    EXPECT_LT(widen_down(r), r);
+    EXPECT_EQ(widen_up(widen_down(r)), r);  // exactly one double away
+  }
+  EXPECT_EQ(widen_up(0.0), filter_detail::zero_step);
+  EXPECT_EQ(widen_up(-0.0), filter_detail::zero_step);
+  EXPECT_EQ(widen_down(0.0), -filter_detail::zero_step);
+  EXPECT_EQ(widen_down(-0.0), -filter_detail::zero_step);
+}
+
 }  // namespace
 }  // namespace dexrot

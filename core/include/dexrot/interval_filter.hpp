@@ -1,72 +1,104 @@
-// interval_filter.hpp - the filtered orientation predicate for SmallRational
-// (the one floating-point file of core/, exempted by name in
-// tools/check_layers.sh: it decides signs only, never a value).
+// interval_filter.hpp - the orientation predicate for SmallRational (the one
+// floating-point file of core/, exempted by name in tools/check_layers.sh: it
+// decides signs only, never a value).
 //
-// The sign of det(b - a, c - a) is decided, as CGAL's Epeck filter does, in
-// three stages, each exact or falling through:
-//  1. all six coordinates small integers below 2^62 in magnitude: the
-//     determinant in __int128 (differences < 2^63, products < 2^126);
-//  2. all six small fractions with |n|, d <= 2^53 (exact doubles): interval
-//     arithmetic with outward rounding. Each operation is computed in the
-//     default round-to-nearest mode, whose result lies within half an ulp of
-//     the exact one, and each bound is then moved one ulp outwards (next_down /
-//     next_up on the bit pattern), so every interval contains the exact value
-//     and an interval not containing 0 has the exact sign. (Boost.Interval's
-//     rounded_arith_opp, which switches the FPU to upward rounding, was tried
-//     first and gave wrong signs on the degenerate tests of
-//     small_rational_test.cpp under g++ -O2: without -frounding-math, which a
-//     header-only core cannot impose, g++ assumes round-to-nearest throughout.)
-//     A non-finite bound (overflow) leaves the decision to stage 3;
-//  3. otherwise, or when the interval contains 0: the exact SmallRational
-//     determinant.
+// A point (xn/xd, yn/yd) (xd, yd > 0) has the homogeneous coordinates
+// (X, Y, W) = (xn yd, yn xd, xd yd), W > 0. det(b - a, c - a) is the 3x3
+// determinant with rows (x, y, 1); scaling row i by W_i > 0 scales it by
+// W_a W_b W_c > 0, so its sign is that of D = det[(X, Y, W)_a; _b; _c]
+// = W_a (X_b Y_c - X_c Y_b) - W_b (X_a Y_c - X_c Y_a) + W_c (X_a Y_b - X_b Y_a).
+// The sign is decided in stages, each exact or falling through:
+//  1. all six coordinates integers below 2^62 in magnitude: det(b - a, c - a)
+//     in __int128 (differences < 2^63, products < 2^126);
+//  2. all nine entries X, Y, W (64x64-bit products, exact in __int128) below
+//     2^41 in magnitude: D in __int128 (minors < 2^83, terms < 2^124);
+//  3. all six fractions with |n|, d <= 2^53: the interval filter below;
+//  4. otherwise, or when the filter contains 0: D in a fixed 512-bit integer
+//     (entries < 2^126, minors < 2^253, |D| < 2^381), no heap allocation.
+// A coordinate held as mpq (big) goes to the generic exact determinant.
+//
+// Why the interval filter is an enclosure (stage 3). n and d are exact
+// doubles (<= 2^53), so n / d is one IEEE operation. After every +, -, * and /
+// (never fused: each rounded result passes through bit_cast in widen_* before
+// any further use, so -ffp-contract cannot form an FMA across it; for clang,
+// which honours it, FP_CONTRACT is also off in them) the lower bound is moved one
+// double down and the upper one up. In any IEEE rounding mode (so also if
+// someone changed it) the result r of one operation is one of the two doubles
+// bracketing the exact value v, so v lies in [prev(r), next(r)], provided no
+// overflow and no underflow. Neither can happen: magnitudes stay below 2^111
+// (inputs <= 2^53, differences <= 2^55, products <= 2^110); an exact 0 is
+// widened to +-2^-400 (a coarser, still valid, outward step), and every
+// nonzero value is at least 2^-54 (inputs), 2^-107 (differences of such),
+// 2^-800 (products) and 2^-852 (the final difference), far above the least
+// normal 2^-1022, so subnormals, flush-to-zero and denormals-are-zero never
+// matter. An interval not containing 0 therefore has the exact sign.
+// (Boost.Interval's rounded_arith_opp, which switches the FPU to upward
+// rounding, was tried first and gave wrong signs under g++ -O2 without
+// -frounding-math, which a header-only core cannot impose.) x86-64 SSE2
+// arithmetic is assumed (no x87 double rounding: FLT_EVAL_METHOD 0, checked).
 #pragma once
 
 #include "dexrot/small_rational.hpp"
 #include "dexrot/vec2.hpp"
 
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include <bit>
+#include <cfloat>
 #include <cstdint>
-#include <limits>
+
+// No contraction of a * b + c into an FMA in the filter's operations (clang
+// honours the pragma per block; g++ ignores it, where the bit_cast barrier of
+// the header comment is what prevents fusion).
+#ifdef __clang__
+#define DEXROT_NO_FP_CONTRACT _Pragma("STDC FP_CONTRACT OFF")
+#else
+#define DEXROT_NO_FP_CONTRACT
+#endif
+
+static_assert(FLT_EVAL_METHOD == 0, "interval_filter.hpp assumes double arithmetic in double (no x87)");
 
 namespace dexrot {
 
 namespace filter_detail {
 
-/// The next double below / above a finite x (the bounds of an outward
-/// rounding; +-0 step to the smallest subnormal of the other side).
-inline double next_up(double x) {
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
-  auto bits = std::bit_cast<std::uint64_t>(x);
-  return std::bit_cast<double>(x > 0 ? bits + 1 : bits - 1);
+/// The outward step for an exact 0 (see the header comment).
+inline constexpr double zero_step = 0x1p-400;
+
+/// The next double above a finite r, or zero_step for r = +-0 (branchless:
+/// the bit pattern moves one away from 0 for r > 0, one towards it for r < 0).
+inline double widen_up(double r) {
+  auto bits = std::bit_cast<std::int64_t>(r);
+  double next = std::bit_cast<double>(bits + (1 | (bits >> 63)));
+  return (bits << 1) == 0 ? zero_step : next;  // +0 and -0
 }
-inline double next_down(double x) { return -next_up(-x); }
+inline double widen_down(double r) { return -widen_up(-r); }
 
 /// A closed interval [lo, hi] of doubles containing one exact value.
 struct FilterInterval {
   double lo, hi;
   friend FilterInterval operator-(const FilterInterval& a, const FilterInterval& b) {
-    return {next_down(a.lo - b.hi), next_up(a.hi - b.lo)};
+    DEXROT_NO_FP_CONTRACT
+    return {widen_down(a.lo - b.hi), widen_up(a.hi - b.lo)};
   }
   friend FilterInterval operator*(const FilterInterval& a, const FilterInterval& b) {
-    double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
-    double lo = p[0], hi = p[0];
-    for (double v : p) {
-      lo = v < lo ? v : lo;
-      hi = v > hi ? v : hi;
-    }
-    return {next_down(lo), next_up(hi)};
+    DEXROT_NO_FP_CONTRACT
+    double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
+    double lo = p0 < p1 ? p0 : p1, hi = p0 < p1 ? p1 : p0;
+    double lo2 = p2 < p3 ? p2 : p3, hi2 = p2 < p3 ? p3 : p2;
+    return {widen_down(lo < lo2 ? lo : lo2), widen_up(hi < hi2 ? hi2 : hi)};
   }
-  bool finite() const { return lo - lo == 0 && hi - hi == 0; }  // false for inf and nan
 };
+#undef DEXROT_NO_FP_CONTRACT
 
 inline constexpr std::int64_t exact_double_limit = std::int64_t(1) << 53;
 inline constexpr std::int64_t int128_limit = std::int64_t(1) << 62;
 
 inline bool small_integer(const SmallRational& x) {
-  return x.is_small() && x.small_den() == 1 && x.small_num() < int128_limit && x.small_num() > -int128_limit;
+  return x.small_den() == 1 && x.small_num() < int128_limit && x.small_num() > -int128_limit;
 }
 inline bool exact_double_fraction(const SmallRational& x) {
-  return x.is_small() && x.small_den() <= exact_double_limit && x.small_num() <= exact_double_limit &&
+  return x.small_den() <= exact_double_limit && x.small_num() <= exact_double_limit &&
          x.small_num() >= -exact_double_limit;
 }
 /// An interval containing x (precondition: exact_double_fraction(x), so n
@@ -75,7 +107,45 @@ inline FilterInterval enclose(const SmallRational& x) {
   double n = static_cast<double>(x.small_num());
   if (x.small_den() == 1) return {n, n};
   double q = n / static_cast<double>(x.small_den());
-  return {next_down(q), next_up(q)};
+  return {widen_down(q), widen_up(q)};
+}
+
+/// A point's homogeneous coordinates (header comment), exact.
+struct Homogeneous {
+  __int128 X, Y, W;
+};
+inline Homogeneous homogeneous(const Point2<SmallRational>& p) {
+  return {static_cast<__int128>(p.x.small_num()) * p.y.small_den(),
+          static_cast<__int128>(p.y.small_num()) * p.x.small_den(),
+          static_cast<__int128>(p.x.small_den()) * p.y.small_den()};
+}
+
+/// Stage 2's entries in 64 bits; false unless all three are below 2^41.
+struct Homogeneous64 {
+  std::int64_t X, Y, W;
+};
+inline bool homogeneous_below_2_41(const Point2<SmallRational>& p, Homogeneous64& h) {
+  constexpr std::uint64_t limit = std::uint64_t(1) << 41;
+  bool overflow = __builtin_mul_overflow(p.x.small_num(), p.y.small_den(), &h.X);
+  overflow |= __builtin_mul_overflow(p.y.small_num(), p.x.small_den(), &h.Y);
+  overflow |= __builtin_mul_overflow(p.x.small_den(), p.y.small_den(), &h.W);
+  return !overflow && static_cast<std::uint64_t>(h.X) + limit < 2 * limit &&
+         static_cast<std::uint64_t>(h.Y) + limit < 2 * limit && static_cast<std::uint64_t>(h.W) < limit;
+}
+
+/// Stage 4: the sign of D in 512 bits (unchecked is safe: |D| < 2^381).
+using Int512 = boost::multiprecision::number<
+    boost::multiprecision::cpp_int_backend<512, 512, boost::multiprecision::signed_magnitude,
+                                           boost::multiprecision::unchecked, void>,
+    boost::multiprecision::et_off>;
+[[gnu::noinline]] inline int sign_512(const Point2<SmallRational>& pa, const Point2<SmallRational>& pb,
+                                      const Point2<SmallRational>& pc) {
+  Homogeneous a = homogeneous(pa), b = homogeneous(pb), c = homogeneous(pc);
+  auto minor = [](const Homogeneous& p, const Homogeneous& q) {
+    return Int512(p.X) * Int512(q.Y) - Int512(q.X) * Int512(p.Y);
+  };
+  Int512 d = Int512(a.W) * minor(b, c) - Int512(b.W) * minor(a, c) + Int512(c.W) * minor(a, b);
+  return d.sign();
 }
 
 }  // namespace filter_detail
@@ -85,6 +155,8 @@ inline FilterInterval enclose(const SmallRational& x) {
 inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
                        const Point2<SmallRational>& c) {
   using namespace filter_detail;
+  if (!(a.x.is_small() && a.y.is_small() && b.x.is_small() && b.y.is_small() && c.x.is_small() && c.y.is_small()))
+    return sign_of(cross(b - a, c - a));
   if (small_integer(a.x) && small_integer(a.y) && small_integer(b.x) && small_integer(b.y) && small_integer(c.x) &&
       small_integer(c.y)) {
     __int128 ux = static_cast<__int128>(b.x.small_num()) - a.x.small_num();
@@ -94,16 +166,22 @@ inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRationa
     __int128 l = ux * vy, r = uy * vx;
     return (l > r) - (l < r);
   }
+  Homogeneous64 ha, hb, hc;
+  if (homogeneous_below_2_41(a, ha) & homogeneous_below_2_41(b, hb) & homogeneous_below_2_41(c, hc)) {
+    auto minor = [](const Homogeneous64& p, const Homogeneous64& q) {
+      return static_cast<__int128>(p.X) * q.Y - static_cast<__int128>(q.X) * p.Y;
+    };
+    __int128 d = ha.W * minor(hb, hc) - hb.W * minor(ha, hc) + hc.W * minor(ha, hb);
+    return (d > 0) - (d < 0);
+  }
   if (exact_double_fraction(a.x) && exact_double_fraction(a.y) && exact_double_fraction(b.x) &&
       exact_double_fraction(b.y) && exact_double_fraction(c.x) && exact_double_fraction(c.y)) {
     FilterInterval ax = enclose(a.x), ay = enclose(a.y);
     FilterInterval det = (enclose(b.x) - ax) * (enclose(c.y) - ay) - (enclose(b.y) - ay) * (enclose(c.x) - ax);
-    if (det.finite()) {
-      if (det.lo > 0) return 1;
-      if (det.hi < 0) return -1;
-    }
+    if (det.lo > 0) return 1;
+    if (det.hi < 0) return -1;
   }
-  return sign_of(cross(b - a, c - a));
+  return sign_512(a, b, c);
 }
 
 }  // namespace dexrot
