@@ -88,15 +88,18 @@ void BM_track(benchmark::State& state) {
 // ---- orientation ----
 
 /// 256 triples of points with numerators and denominators below 2^20
-/// (NOTES.md's "ordinary" inputs); degenerate: c = a + s (b - a), s = p/q
-/// small, exactly collinear.
+/// (NOTES.md's "ordinary" inputs), or below 2^bits for the "wide" ones (32:
+/// homogeneous entries near 2^62, SmallRational's stage 2 or its filter; 40:
+/// its interval filter, interval_filter.hpp); degenerate: c = 2b - a,
+/// exactly collinear.
 struct Triple {
   std::int64_t n[6], d[6];
 };
-std::vector<Triple> triples(bool degenerate) {
+std::vector<Triple> triples(bool degenerate, int bits = 20) {
   std::mt19937_64 rng(degenerate ? 3 : 2);
-  auto num = [&] { return static_cast<std::int64_t>(rng() % (1 << 20)) - (1 << 19); };
-  auto den = [&] { return 1 + static_cast<std::int64_t>(rng() % (1 << 20)); };
+  const std::uint64_t range = std::uint64_t(1) << bits;
+  auto num = [&] { return static_cast<std::int64_t>(rng() % range) - static_cast<std::int64_t>(range / 2); };
+  auto den = [&] { return 1 + static_cast<std::int64_t>(rng() % range); };
   std::vector<Triple> out;
   while (out.size() < 256) {
     Triple t;
@@ -117,9 +120,9 @@ std::vector<Triple> triples(bool degenerate) {
 }
 
 template <class FT>
-std::vector<std::array<Point2<FT>, 3>> core_points(bool degenerate) {
+std::vector<std::array<Point2<FT>, 3>> core_points(bool degenerate, int bits = 20) {
   std::vector<std::array<Point2<FT>, 3>> out;
-  for (const Triple& t : triples(degenerate)) {
+  for (const Triple& t : triples(degenerate, bits)) {
     std::array<Point2<FT>, 3> p;
     for (int i = 0; i < 3; ++i) p[i] = {frac<FT>(t.n[2 * i], t.d[2 * i]), frac<FT>(t.n[2 * i + 1], t.d[2 * i + 1])};
     out.push_back(p);
@@ -129,7 +132,7 @@ std::vector<std::array<Point2<FT>, 3>> core_points(bool degenerate) {
 
 template <class FT>
 void BM_orientation(benchmark::State& state) {
-  auto pts = core_points<FT>(state.range(0) != 0);
+  auto pts = core_points<FT>(state.range(0) == 1, state.range(0) > 1 ? static_cast<int>(state.range(0)) : 20);
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& p = pts[k++ % pts.size()];
@@ -139,7 +142,7 @@ void BM_orientation(benchmark::State& state) {
 
 void BM_orientation_epeck(benchmark::State& state) {
   std::vector<std::array<Epeck::Point_2, 3>> pts;
-  for (const Triple& t : triples(state.range(0) != 0)) {
+  for (const Triple& t : triples(state.range(0) == 1, state.range(0) > 1 ? static_cast<int>(state.range(0)) : 20)) {
     std::array<Epeck::Point_2, 3> p;
     for (int i = 0; i < 3; ++i)
       p[i] = Epeck::Point_2(frac<EFT>(t.n[2 * i], t.d[2 * i]), frac<EFT>(t.n[2 * i + 1], t.d[2 * i + 1]));
@@ -190,6 +193,9 @@ BENCHMARK(BM_orientation<SmallRational>)->Name("orientation/fast")->ArgName("deg
 BENCHMARK(BM_orientation<Rational>)->Name("orientation/mpq")->ArgName("degenerate")->Arg(0)->Arg(1);
 BENCHMARK(BM_orientation<CppRational>)->Name("orientation/cpp")->ArgName("degenerate")->Arg(0)->Arg(1);
 BENCHMARK(BM_orientation_epeck)->Name("orientation/epeck")->ArgName("degenerate")->Arg(0)->Arg(1);
+// Args 32, 40: ordinary (not degenerate) inputs with parts below 2^32, 2^40.
+BENCHMARK(BM_orientation<SmallRational>)->Name("orientation_wide/fast")->ArgName("bits")->Arg(32)->Arg(40);
+BENCHMARK(BM_orientation_epeck)->Name("orientation_wide/epeck")->ArgName("bits")->Arg(32)->Arg(40);
 
 BENCHMARK_CAPTURE(BM_oracle, motion_fast, "motion", "")->Name("oracle/motion/fast");
 BENCHMARK_CAPTURE(BM_oracle, motion_mpq, "motion", "mpq")->Name("oracle/motion/mpq");

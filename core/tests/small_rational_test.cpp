@@ -199,9 +199,8 @@ TEST(FilteredOrientation, AgreesWithExactOnRandomPoints) {
   }
 }
 
-/// True when orientation(a, b, c) reaches the 512-bit stage or the filter
-/// (interval_filter.hpp): all six coordinates small, not all integers below
-/// 2^62, and some homogeneous entry |n| d' at least 2^41.
+/// True when orientation(a, b, c) passes its int128 stage (interval_filter.hpp):
+/// all six coordinates small and some homogeneous entry |n| d' at least 2^41.
 bool beyond_int128_stages(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
   bool small = true, big_entry = false;
   for (const auto* p : {&a, &b, &c}) {
@@ -214,27 +213,27 @@ bool beyond_int128_stages(const Point2<SmallRational>& a, const Point2<SmallRati
   return big_entry;
 }
 
-TEST(FilteredOrientation, ExactAtThe64BitBoundaries) {
-  // Points (x0 + t kx) / Dx, (y0 + t ky) / Dy for t = 0, 1, s: exactly
-  // collinear (affine in t), with numerators up to +-INT64_MAX (reached
-  // exactly), denominators up to INT64_MAX and tiny steps k, so the
-  // homogeneous entries are near 2^126 and double's differences cancel; every
-  // other triple moves c by one unit of its last place (1 / Dy), which
-  // double cannot see. The sign must be mpq's in every case.
-  std::mt19937_64 rng(17);
-  const std::int64_t dens[] = {1, 3, kMax, kMax - 1, (1LL << 62) + 1, (1LL << 53) + 1};
+/// Points (x0 + t kx) / Dx, (y0 + t ky) / Dy for t = 0, 1, s: exactly
+/// collinear (affine in t), with numerators up to +-top (reached exactly),
+/// denominators up to top and tiny steps k, so the homogeneous entries are
+/// near top^2 and double's differences cancel; every other triple moves c by
+/// one unit of its last place (1 / Dy), which double cannot see. The sign
+/// must be mpq's in every case.
+void expect_exact_near_the_top(std::int64_t top, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const std::int64_t dens[] = {1, 3, top, top - 1, top / 2 + 1, (top >> 10) + 1};
   int cases = 0, collinear = 0, double_wrong = 0, wide = 0;
   for (int round = 0; round < 20000; ++round) {
-    auto den = [&] { return rng() % 2 ? dens[rng() % 6] : kMax - static_cast<std::int64_t>(rng() % (1ULL << 62)); };
+    auto den = [&] { return rng() % 2 ? dens[rng() % 6] : top - static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(top / 2)); };
     std::int64_t dx = den(), dy = den();
     std::int64_t kx = static_cast<std::int64_t>(rng() % 2001) - 1000, ky = static_cast<std::int64_t>(rng() % 2001) - 1000;
     std::int64_t s = static_cast<std::int64_t>(rng() % 9) + 2;  // t = 0, 1, s: the extreme numerator at t = 0 or s
-    auto start = [&](std::int64_t k) {  // x0 with x0, x0 + k, x0 + s k all within +-INT64_MAX, often at the edge
+    auto start = [&](std::int64_t k) {  // x0 with x0, x0 + k, x0 + s k all within +-top, often at the edge
       std::int64_t span = s * (k < 0 ? -k : k);
       switch (rng() % 3) {
-        case 0: return k <= 0 ? kMax : -kMax;                     // x0 = +-INT64_MAX
-        case 1: return k <= 0 ? -kMax + span : kMax - span;       // x0 + s k = +-INT64_MAX
-        default: return static_cast<std::int64_t>(rng() >> 2) - (std::int64_t(1) << 61);
+        case 0: return k <= 0 ? top : -top;                   // x0 = +-top
+        case 1: return k <= 0 ? -top + span : top - span;     // x0 + s k = +-top
+        default: return static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(top)) - top / 2;
       }
     };
     std::int64_t x0 = start(kx), y0 = start(ky);
@@ -253,7 +252,19 @@ TEST(FilteredOrientation, ExactAtThe64BitBoundaries) {
   }
   EXPECT_GT(collinear, cases / 3);
   EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
-  EXPECT_GT(wide, cases / 2) << "the inputs should reach the 512-bit stage";
+  EXPECT_GT(wide, cases / 2) << "the inputs should pass the int128 stage";
+}
+
+TEST(FilteredOrientation, ExactAtThe64BitBoundaries) {
+  // Entries near 2^126: the 512-bit stage.
+  expect_exact_near_the_top(kMax, 17);
+}
+
+TEST(FilteredOrientation, ExactAtThe62BitEntryBoundary) {
+  // Parts up to 2^31, entries up to 2^62 (the limit of the two-word stage,
+  // reached by -2^31 * 2^31) and just beyond it.
+  expect_exact_near_the_top(std::int64_t(1) << 31, 23);
+  expect_exact_near_the_top((std::int64_t(1) << 31) + 1, 29);
 }
 
 TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {

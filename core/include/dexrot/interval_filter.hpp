@@ -10,8 +10,9 @@
 // The sign is decided in stages, each exact or falling through:
 //  1. all six coordinates integers below 2^62 in magnitude: det(b - a, c - a)
 //     in __int128 (differences < 2^63, products < 2^126);
-//  2. all nine entries X, Y, W (64x64-bit products, exact in __int128) below
-//     2^41 in magnitude: D in __int128 (minors < 2^83, terms < 2^124);
+//  2. all nine entries X, Y, W (64-bit products, overflow-checked) below
+//     2^62 in magnitude: D exactly in two __int128 words (sign_192 below;
+//     |minors| <= 2^125, |D| < 2^189);
 //  3. all six fractions with |n|, d <= 2^53: the interval filter below;
 //  4. otherwise, or when the filter contains 0: D in a fixed 512-bit integer
 //     (entries < 2^126, minors < 2^253, |D| < 2^381), no heap allocation.
@@ -120,17 +121,44 @@ inline Homogeneous homogeneous(const Point2<SmallRational>& p) {
           static_cast<__int128>(p.x.small_den()) * p.y.small_den()};
 }
 
-/// Stage 2's entries in 64 bits; false unless all three are below 2^41.
+/// Stage 2's entries in 64 bits; false unless all three are below 2^62.
 struct Homogeneous64 {
   std::int64_t X, Y, W;
 };
-inline bool homogeneous_below_2_41(const Point2<SmallRational>& p, Homogeneous64& h) {
-  constexpr std::uint64_t limit = std::uint64_t(1) << 41;
+inline bool homogeneous_below_2_62(const Point2<SmallRational>& p, Homogeneous64& h) {
+  constexpr std::uint64_t limit = std::uint64_t(1) << 62;
   bool overflow = __builtin_mul_overflow(p.x.small_num(), p.y.small_den(), &h.X);
   overflow |= __builtin_mul_overflow(p.y.small_num(), p.x.small_den(), &h.Y);
   overflow |= __builtin_mul_overflow(p.x.small_den(), p.y.small_den(), &h.W);
   return !overflow && static_cast<std::uint64_t>(h.X) + limit < 2 * limit &&
          static_cast<std::uint64_t>(h.Y) + limit < 2 * limit && static_cast<std::uint64_t>(h.W) < limit;
+}
+
+/// Stage 2: the sign of D for entries below 2^62. Each term W m (m a minor,
+/// |m| <= 2^125) is split at 2^64: m = m_hi 2^64 + m_lo (m_hi = m >> 64 in
+/// [-2^61, 2^61], 0 <= m_lo < 2^64), W m_lo = l_hi 2^64 + l_lo; then
+/// D = S_hi 2^64 + S_lo with S_hi = sum(+-(W m_hi + l_hi)) (|S_hi| < 2^126)
+/// and S_lo = sum(+-l_lo) (|S_lo| < 2^66), all exact in __int128; moving
+/// S_lo's floor(S_lo / 2^64) into S_hi leaves 0 <= S_lo < 2^64, so D's sign
+/// is S_hi's, or S_lo's when S_hi = 0.
+inline int sign_192(const Homogeneous64& a, const Homogeneous64& b, const Homogeneous64& c) {
+  __int128 hi = 0, lo = 0;
+  auto term = [&](std::int64_t w, const Homogeneous64& p, const Homogeneous64& q, bool negative) {
+    __int128 m = static_cast<__int128>(p.X) * q.Y - static_cast<__int128>(q.X) * p.Y;
+    auto m_lo = static_cast<std::uint64_t>(m);
+    auto m_hi = static_cast<std::int64_t>(m >> 64);
+    unsigned __int128 l = static_cast<unsigned __int128>(static_cast<std::uint64_t>(w)) * m_lo;
+    __int128 t_hi = static_cast<__int128>(w) * m_hi + static_cast<std::int64_t>(l >> 64);
+    __int128 t_lo = static_cast<std::uint64_t>(l);
+    hi += negative ? -t_hi : t_hi;
+    lo += negative ? -t_lo : t_lo;
+  };
+  term(a.W, b, c, false);
+  term(b.W, a, c, true);
+  term(c.W, a, b, false);
+  hi += lo >> 64;  // arithmetic shift: the floor
+  lo = static_cast<std::uint64_t>(lo);
+  return hi != 0 ? (hi > 0) - (hi < 0) : lo != 0;
 }
 
 /// Stage 4: the sign of D in 512 bits (unchecked is safe: |D| < 2^381).
@@ -167,13 +195,8 @@ inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRationa
     return (l > r) - (l < r);
   }
   Homogeneous64 ha, hb, hc;
-  if (homogeneous_below_2_41(a, ha) & homogeneous_below_2_41(b, hb) & homogeneous_below_2_41(c, hc)) {
-    auto minor = [](const Homogeneous64& p, const Homogeneous64& q) {
-      return static_cast<__int128>(p.X) * q.Y - static_cast<__int128>(q.X) * p.Y;
-    };
-    __int128 d = ha.W * minor(hb, hc) - hb.W * minor(ha, hc) + hc.W * minor(ha, hb);
-    return (d > 0) - (d < 0);
-  }
+  if (homogeneous_below_2_62(a, ha) & homogeneous_below_2_62(b, hb) & homogeneous_below_2_62(c, hc))
+    return sign_192(ha, hb, hc);
   if (exact_double_fraction(a.x) && exact_double_fraction(a.y) && exact_double_fraction(b.x) &&
       exact_double_fraction(b.y) && exact_double_fraction(c.x) && exact_double_fraction(c.y)) {
     FilterInterval ax = enclose(a.x), ay = enclose(a.y);
