@@ -21,9 +21,9 @@
 // Why the interval filter is an enclosure (stage 3). n and d are exact
 // doubles (<= 2^53), so n / d is one IEEE operation. After every +, -, * and /
 // (never fused: each rounded result passes through bit_cast in widen_* before
-// any further use, so -ffp-contract cannot form an FMA across it; for clang,
-// which honours it, FP_CONTRACT is also off in them) the lower bound is moved one
-// double down and the upper one up. In any IEEE rounding mode (so also if
+// any further arithmetic, so -ffp-contract cannot form an FMA across it; for
+// clang, which honours it, FP_CONTRACT is also off in them) the lower bound is
+// moved one double down and the upper one up. In any IEEE rounding mode (so also if
 // someone changed it) the result r of one operation is one of the two doubles
 // bracketing the exact value v, so v lies in [prev(r), next(r)], provided no
 // overflow and no underflow. Neither can happen: magnitudes stay below 2^111
