@@ -68,21 +68,21 @@ inline constexpr double zero_step = 0x1p-400;
 
 /// The next double above a finite r, or zero_step for r = +-0 (branchless:
 /// the bit pattern moves one away from 0 for r > 0, one towards it for r < 0).
-inline double widen_up(double r) {
+[[gnu::always_inline]] inline double widen_up(double r) {
   auto bits = std::bit_cast<std::int64_t>(r);
   double next = std::bit_cast<double>(bits + (1 | (bits >> 63)));
   return (bits << 1) == 0 ? zero_step : next;  // +0 and -0
 }
-inline double widen_down(double r) { return -widen_up(-r); }
+[[gnu::always_inline]] inline double widen_down(double r) { return -widen_up(-r); }
 
 /// A closed interval [lo, hi] of doubles containing one exact value.
 struct FilterInterval {
   double lo, hi;
-  friend FilterInterval operator-(const FilterInterval& a, const FilterInterval& b) {
+  [[gnu::always_inline]] friend FilterInterval operator-(const FilterInterval& a, const FilterInterval& b) {
     DEXROT_NO_FP_CONTRACT
     return {widen_down(a.lo - b.hi), widen_up(a.hi - b.lo)};
   }
-  friend FilterInterval operator*(const FilterInterval& a, const FilterInterval& b) {
+  [[gnu::always_inline]] friend FilterInterval operator*(const FilterInterval& a, const FilterInterval& b) {
     DEXROT_NO_FP_CONTRACT
     double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
     double lo = p0 < p1 ? p0 : p1, hi = p0 < p1 ? p1 : p0;
@@ -104,7 +104,7 @@ inline bool exact_double_fraction(const SmallRational& x) {
 }
 /// An interval containing x (precondition: exact_double_fraction(x), so n
 /// and d are exact doubles and n / d is one rounding away from x).
-inline FilterInterval enclose(const SmallRational& x) {
+[[gnu::always_inline]] inline FilterInterval enclose(const SmallRational& x) {
   double n = static_cast<double>(x.small_num());
   if (x.small_den() == 1) return {n, n};
   double q = n / static_cast<double>(x.small_den());
