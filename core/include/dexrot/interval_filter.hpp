@@ -69,8 +69,10 @@ inline constexpr double zero_step = 0x1p-400;
 /// The next double above a finite r, or zero_step for r = +-0 (branchless:
 /// the bit pattern moves one away from 0 for r > 0, one towards it for r < 0).
 [[gnu::always_inline]] inline double widen_up(double r) {
-  auto bits = std::bit_cast<std::int64_t>(r);
-  double next = std::bit_cast<double>(bits + (1 | (bits >> 63)));
+  // Unsigned, so the step wraps instead of overflowing (for -0 the bit
+  // pattern is INT64_MIN; its neighbour is discarded below anyway).
+  auto bits = std::bit_cast<std::uint64_t>(r);
+  double next = std::bit_cast<double>(bits + 1 - ((bits >> 63) << 1));
   return (bits << 1) == 0 ? zero_step : next;  // +0 and -0
 }
 [[gnu::always_inline]] inline double widen_down(double r) { return -widen_up(-r); }

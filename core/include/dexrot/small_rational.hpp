@@ -252,9 +252,10 @@ template <>
 inline SmallRational parse_rational<SmallRational>(std::string_view text, std::size_t limit) {
   auto read = [&](std::size_t from, std::size_t& end, std::int64_t& out) {
     end = from;
-    out = 0;
+    std::uint64_t v = 0;  // up to 19 digits: below 10^19 < 2^64, no overflow
     while (end < text.size() && text[end] >= '0' && text[end] <= '9' && end - from < 19)
-      out = out * 10 + (text[end++] - '0');
+      v = v * 10 + static_cast<std::uint64_t>(text[end++] - '0');
+    out = static_cast<std::int64_t>(v % 1000000000000000000ULL);  // only used when <= 18 digits
     return end > from && end - from <= 18;
   };
   std::size_t pos = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
