@@ -86,11 +86,7 @@ struct Part {
 
   /// Joins another part of the same reading (disjoint cases): commutative.
   void absorb(Part&& o) {
-    tally.cases += o.tally.cases;
-    tally.hypothesis += o.tally.hypothesis;
-    tally.failures += o.tally.failures;
-    tally.nondegenerate_failures += o.tally.nondegenerate_failures;
-    for (const auto& [t, n] : o.tally.tags) tally.tags[t] += n;
+    tally.absorb(o.tally);
     keep_first(failures, std::move(o.failures));
     keep_first(clean_failures, std::move(o.clean_failures));
     if (o.errors && (!errors || o.first_error_case < first_error_case)) {

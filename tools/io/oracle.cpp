@@ -385,27 +385,20 @@ std::string dump_line(const json& value) { return value.dump(-1, ' ', false, jso
 /// dump_line(answer), but with `id_text` as the text of its "id" member: the
 /// same bytes nlohmann writes for a compact object, member by member.
 std::string dump_answer(TextAnswer& a) {
-  if (a.text.written) {  // the op's text fields with "op" and "id", in nlohmann's (sorted) key order
-    auto& members = a.text.members;
-    for (auto it = a.answer.begin(); it != a.answer.end(); ++it)
-      members.emplace_back(it.key(), it.key() == "id" && a.id_text ? *a.id_text : dump_line(it.value()));
-    std::sort(members.begin(), members.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::string out = "{";
-    for (const auto& [key, text] : members) {
-      if (out.size() > 1) out += ',';
-      append_json_string(out, key);
-      out += ':';
-      out += text;
-    }
-    return out + "}";
-  }
-  if (!a.id_text || !a.answer.is_object() || !a.answer.contains("id")) return dump_line(a.answer);
+  if (!a.text.written && (!a.id_text || !a.answer.is_object() || !a.answer.contains("id"))) return dump_line(a.answer);
+  // Member by member: the op's text fields (when it wrote them) with the
+  // answer's own members, in nlohmann's (sorted) key order.
+  auto& members = a.text.members;
+  if (!a.text.written) members.clear();
+  for (auto it = a.answer.begin(); it != a.answer.end(); ++it)
+    members.emplace_back(it.key(), it.key() == "id" && a.id_text ? *a.id_text : dump_line(it.value()));
+  std::sort(members.begin(), members.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::string out = "{";
-  for (auto it = a.answer.begin(); it != a.answer.end(); ++it) {
-    if (it != a.answer.begin()) out += ',';
-    out += dump_line(json(it.key()));
+  for (const auto& [key, text] : members) {
+    if (out.size() > 1) out += ',';
+    append_json_string(out, key);
     out += ':';
-    out += it.key() == "id" ? *a.id_text : dump_line(it.value());
+    out += text;
   }
   return out + "}";
 }

@@ -185,6 +185,11 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
   int free_finger = 0;
   int stalled = 0;  // slip mode: consecutive steps without motion
   std::optional<std::pair<Contact, int>> near_end;  // slip mode: a contact stopped just short of this edge end
+  // Why the run stops: typed reason and its words always together.
+  auto stop = [&](GaitStop why, std::string words) {
+    out.stop = why;
+    out.reason = std::move(words);
+  };
   // Reassign after step s: f_{s+1} released, the free finger pushes; the triple
   // turns and the new fixed fingers are the old second fixed one and the pusher.
   auto hand_over = [&](std::size_t s, const Point2<FT>& Qb, const Point2<FT>& Rb) {
@@ -193,21 +198,18 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     Q = Rb;
     free_finger = (free_finger + 1) % 4;
     if (P != Q) return true;
-    out.stop = GaitStop::fingers_meet;
-    out.reason = "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex";
+    stop(GaitStop::fingers_meet, "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex");
     return false;
   };
   for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
     if (s == max_steps) {
-      out.stop = GaitStop::step_limit;
-      out.reason = "step limit of " + std::to_string(max_steps) + " reached";
+      stop(GaitStop::step_limit, "step limit of " + std::to_string(max_steps) + " reached");
       return out;
     }
     const std::size_t a = edges[0], b = edges[1], c = edges[2];
     if (s > 0 && poly.edges_parallel(a, b)) {
-      out.stop = GaitStop::parallel_fixed;
-      out.reason = "step " + std::to_string(s) + ": the fixed edges e_" + std::to_string(a) + " and e_" +
-                   std::to_string(b) + " are parallel (no grip centre)";
+      stop(GaitStop::parallel_fixed, "step " + std::to_string(s) + ": the fixed edges e_" + std::to_string(a) + " and e_" +
+                   std::to_string(b) + " are parallel (no grip centre)");
       return out;
     }
     Grip<FT> g(poly, static_cast<long long>(a), static_cast<long long>(b), P, Q);
@@ -219,9 +221,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     TrackingState<FT> st0 = tracking_state(g, c, start);
     step.pusher = {(free_finger + 3) % 4, c, st0.M};
     if (sign_of(st0.s_M) < 0 || sign_of(FT(st0.s_M - 1)) > 0) {
-      out.stop = GaitStop::pusher_off_edge;
-      out.reason = "step " + std::to_string(s) + ": the pusher's contact (the foot of G on e_" + std::to_string(c) +
-                   ") is off its edge";
+      stop(GaitStop::pusher_off_edge, "step " + std::to_string(s) + ": the pusher's contact (the foot of G on e_" + std::to_string(c) +
+                   ") is off its edge");
       return out;
     }
     step.equilibrium_start = detail::concurrent_at(g, c, start, st0.M);
@@ -285,9 +286,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
       out.steps.push_back(step);
       stalled = moved ? 0 : stalled + 1;
       if (stalled == 3) {
-        out.stop = GaitStop::stuck;
-        out.reason = "step " + std::to_string(s) + ": stuck, three consecutive steps cannot move (a contact at an "
-                     "end of its edge would leave at once)";
+        stop(GaitStop::stuck, "step " + std::to_string(s) + ": stuck, three consecutive steps cannot move (a contact at an "
+                     "end of its edge would leave at once)");
         return out;
       }
       if (compare(turned, goal) >= 0) break;
@@ -302,13 +302,14 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     }
     if (!reaches(ev, EventKind::blocked_j)) {
       out.steps.push_back(step);
-      out.stop = ev.kind == EventKind::leaves ? GaitStop::leaves : ev.kind == EventKind::tie ? GaitStop::tie : GaitStop::blocked_i;
-      out.reason = "step " + std::to_string(s) + ": " +
-                   (ev.kind == EventKind::leaves
+      const GaitStop why =
+          ev.kind == EventKind::leaves ? GaitStop::leaves : ev.kind == EventKind::tie ? GaitStop::tie : GaitStop::blocked_i;
+      stop(why, "step " + std::to_string(s) + ": " +
+                    (ev.kind == EventKind::leaves
                         ? "contact " + std::string(contact_name(ev.contact)) + " leaves its edge before the body is blocked"
                         : ev.kind == EventKind::tie
                               ? "several events at once (" + detail::tied_names(ev) + ") without G reaching the second fixed finger"
-                              : std::string("G reaches the first fixed finger (blocked_i) instead of the second"));
+                              : std::string("G reaches the first fixed finger (blocked_i) instead of the second")));
       return out;
     }
     step.rotation = *ev.angle;
@@ -323,9 +324,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     }
     if (!end) {
       out.steps.push_back(step);
-      out.stop = GaitStop::irrational;
-      out.reason = "step " + std::to_string(s) +
-                   ": the blocked configuration has irrational body coordinates (|z|^2 is not a rational square)";
+      stop(GaitStop::irrational, "step " + std::to_string(s) +
+                   ": the blocked configuration has irrational body coordinates (|z|^2 is not a rational square)");
       return out;
     }
     TrackingState<FT> st = tracking_state(g, c, *end);

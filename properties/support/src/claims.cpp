@@ -94,6 +94,14 @@ void Tally::add(const Outcome& o) {
   for (const auto& t : o.tags) ++tags[t];
 }
 
+void Tally::absorb(const Tally& o) {
+  cases += o.cases;
+  hypothesis += o.hypothesis;
+  failures += o.failures;
+  nondegenerate_failures += o.nondegenerate_failures;
+  for (const auto& [t, n] : o.tags) tags[t] += n;
+}
+
 std::string Tally::verdict(const Claim& claim) const {
   if (failures > 0) return "fails";
   if (hypothesis == 0) return "vacuous";

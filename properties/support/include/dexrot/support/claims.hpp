@@ -108,6 +108,8 @@ struct Tally {
   /// "holds", "fails", or "vacuous" (no case met the hypothesis or a required tag).
   std::string verdict(const Claim& claim) const;
   void add(const Outcome& o);
+  /// Adds the tally of other cases of the same claim (disjoint ones).
+  void absorb(const Tally& other);
 };
 
 }  // namespace dexrot::support
