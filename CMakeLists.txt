@@ -37,7 +37,9 @@ endif()
 if(DEXROT_BUILD_TESTS OR DEXROT_BUILD_TOOLS OR DEXROT_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CGAL REQUIRED)
-  add_subdirectory(properties/support)
+  # The library stack above the core (ARCHITECTURE.md): io <- claims <- CLI.
+  add_subdirectory(tools/io)
+  add_subdirectory(tools/claims)
   add_subdirectory(tools)
   add_subdirectory(tools/python)  # `import dexrot` (pybind11), when pybind11 and Python are found
 endif()
@@ -48,9 +50,31 @@ if(DEXROT_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/tests/CMakeLists.txt)
     add_subdirectory(core/tests)
   endif()
-  # No #include runs up the stack core <- io <- support <- CLI, no floating
-  # point in core/ (ARCHITECTURE.md).
+  # No #include runs up the stack core <- io <- claims <- CLI, no floating
+  # point in core/ (ARCHITECTURE.md); the check is also part of the build
+  # (target layers, below). layers_check_catches: it reports each kind of
+  # upward include and a double in core/ on a scratch tree.
   add_test(NAME layers_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh)
+  add_test(NAME layers_check_catches
+           COMMAND bash -c [=[
+             s=$0 w=$1 bad=0; rm -rf "$w"
+             mkdir -p "$w/core/include/dexrot" "$w/tools/io" "$w/tools/claims/src"
+             bash "$s" "$w" >/dev/null || { echo "FAIL: an empty tree is not clean"; bad=1; }
+             expect() {  # FILE LINE: the check fails and names FILE
+               mkdir -p "$(dirname "$w/$1")"; echo "$2" >"$w/$1"
+               out=$(bash "$s" "$w"); rc=$?
+               [ $rc -eq 1 ] && grep -qF "$1" <<<"$out" || { echo "FAIL: not caught: $1: $2 ($out)"; bad=1; }
+               rm "$w/$1"
+             }
+             expect core/include/dexrot/a.hpp '#include "dexrot/io/oracle.hpp"'
+             expect core/include/dexrot/a.hpp '#include <nlohmann/json.hpp>'
+             expect core/include/dexrot/a.hpp '  #  include "dexrot/claims/claims.hpp"'
+             expect core/include/dexrot/b.hpp 'double x = 1;'
+             expect tools/io/a.cpp '#include "dexrot/claims/claims.hpp"'
+             expect tools/io/a_test.cpp '#include "verify.hpp"'
+             expect tools/claims/src/a.cpp '#include "draw/svg.hpp"'
+             expect tools/claims/src/a.cpp '#include <CLI/CLI.hpp>'
+             exit $bad]=] ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_BINARY_DIR}/layers_scratch)
   # An unrelated CMake project finds the installed package (find_package(dexrot), dexrot::core).
   add_test(NAME package_consumer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/consumer/check.sh ${CMAKE_BINARY_DIR}
@@ -59,6 +83,10 @@ if(DEXROT_BUILD_TESTS)
 endif()
 
 add_subdirectory(fuzz)
+
+# An upward #include or floating point in core/ fails the build, not only the tests.
+add_custom_target(layers ALL COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}
+                  COMMENT "Checking the layer stack core <- io <- claims <- CLI (tools/check_layers.sh)" VERBATIM)
 
 if(DEXROT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

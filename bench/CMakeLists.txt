@@ -1,7 +1,7 @@
 # Google Benchmark programs (preset "bench"). Numbers go in README.md with
 # the machine they came from.
 add_executable(core_bench core_bench.cpp)
-target_link_libraries(core_bench PRIVATE dexrot::support dexrot::io benchmark::benchmark_main)
+target_link_libraries(core_bench PRIVATE dexrot::claims dexrot::io benchmark::benchmark_main)
 
 # The exact robust-rotation decision (StepGraph + survive, SPEC 2d) against n.
 add_executable(robust_bench robust_bench.cpp)

@@ -3,7 +3,7 @@
 // per-query cost.
 #include "dexrot/friction.hpp"
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/claims.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <benchmark/benchmark.h>
@@ -112,15 +112,15 @@ void BM_polygon_validation(benchmark::State& state) {
 BENCHMARK(BM_polygon_validation)->Name("polygon_validation/octagon");
 
 void BM_claim_case(benchmark::State& state) {
-  const auto& claims = support::all_claims();
-  const support::Claim& c = claims[static_cast<std::size_t>(state.range(0))];
+  const auto& claims = claims::all_claims();
+  const claims::Claim& c = claims[static_cast<std::size_t>(state.range(0))];
   state.SetLabel(c.label());
   std::uint64_t seed = 0;
   for (auto _ : state) {
-    support::PrngSource src(seed++);
-    benchmark::DoNotOptimize(support::run_case(c, src));
+    claims::PrngSource src(seed++);
+    benchmark::DoNotOptimize(claims::run_case(c, src));
   }
 }
-BENCHMARK(BM_claim_case)->DenseRange(0, static_cast<int>(support::all_claims().size()) - 1);
+BENCHMARK(BM_claim_case)->DenseRange(0, static_cast<int>(claims::all_claims().size()) - 1);
 
 }  // namespace

@@ -26,7 +26,7 @@ if(NOT TARGET dexrot_cli)  # DEXROT_BUILD_TOOLS=OFF
   list(REMOVE_ITEM DEXROT_FUZZ_HARNESSES ${DEXROT_FUZZ_CLI_HARNESSES})
 endif()
 
-if(NOT TARGET dexrot::support)
+if(NOT TARGET dexrot::claims)
   return()  # neither tools, tests nor fuzzing: nothing here is built
 endif()
 
@@ -41,7 +41,7 @@ add_library(dexrot_fuzz_support STATIC harness.cpp float_model.cpp)
 target_include_directories(dexrot_fuzz_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/third_party)  # FuzzedDataProvider.h (LLVM), also for g++ builds
-target_link_libraries(dexrot_fuzz_support PUBLIC dexrot::support dexrot::io PRIVATE dexrot_float_foil)
+target_link_libraries(dexrot_fuzz_support PUBLIC dexrot::claims dexrot::io PRIVATE dexrot_float_foil)
 
 if(DEXROT_FUZZ)
   if(DEXROT_FUZZ_ENGINE STREQUAL "")
@@ -49,7 +49,7 @@ if(DEXROT_FUZZ)
     # Coverage for the engine in the libraries the harnesses drive (OSS-Fuzz
     # puts -fsanitize=fuzzer-no-link into CXXFLAGS itself). The harnesses and
     # libraries get the sanitizers from CMAKE_CXX_FLAGS (preset `fuzz`).
-    foreach(lib dexrot_io dexrot_support dexrot_fuzz_support dexrot_float_foil dexrot_cli)
+    foreach(lib dexrot_io dexrot_claims dexrot_fuzz_support dexrot_float_foil dexrot_cli)
       if(TARGET ${lib})
         target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
       endif()
@@ -67,7 +67,7 @@ if(DEXROT_FUZZ)
     add_dependencies(dexrot_fuzzers fuzz_${h})
   endforeach()
   add_executable(fuzz_seed_queries seed_queries.cpp)
-  target_link_libraries(fuzz_seed_queries PRIVATE dexrot::support)
+  target_link_libraries(fuzz_seed_queries PRIVATE dexrot::claims)
   add_dependencies(dexrot_fuzzers fuzz_seed_queries)
   return()
 endif()
@@ -91,7 +91,7 @@ foreach(h IN LISTS DEXROT_FUZZ_HARNESSES)
   set_tests_properties(fuzz_replay.${h} PROPERTIES TIMEOUT 300 LABELS fuzz)
 endforeach()
 add_executable(fuzz_seed_queries seed_queries.cpp)
-target_link_libraries(fuzz_seed_queries PRIVATE dexrot::support)
+target_link_libraries(fuzz_seed_queries PRIVATE dexrot::claims)
 
 add_executable(float_replay_test float_replay_test.cpp)
 target_link_libraries(float_replay_test PRIVATE dexrot_fuzz_support GTest::gtest_main)

@@ -15,7 +15,7 @@
 
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/generators.hpp"
+#include "dexrot/claims/generators.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ void move(json& q, const Similarity& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider fdp(data, size);
   dexrot::fuzz::FdpSource src(fdp);
-  const auto& claims = dexrot::support::all_claims();
+  const auto& claims = dexrot::claims::all_claims();
   const auto& claim = claims[src.pick(claims.size())];
   json q;
   try {

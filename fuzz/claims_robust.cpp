@@ -1,5 +1,5 @@
 // claims_robust - the holding readings of the theorem decided exactly (SPEC 2c,
-// 2d; properties/support/src/claims_robust.cpp): the step map against the
+// 2d; tools/claims/src/claims_robust.cpp): the step map against the
 // event simulation, the corrected condition against the survival sets, the
 // converses, and the gait against the model,
 // on fuzzer-decoded instances (harness.hpp: run_claim_group). Aborts on any

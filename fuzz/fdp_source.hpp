@@ -1,6 +1,6 @@
 // fdp_source.hpp - the bytes of a fuzz input as a generator Source.
 //
-// The shared generators of properties/support draw bounded choices from a
+// The shared generators of tools/claims draw bounded choices from a
 // Source (source.hpp); here the choices come from libFuzzer's bytes through
 // FuzzedDataProvider: draw(bound) = ConsumeIntegralInRange(0, bound), and 0
 // (the simplest option) once the bytes are used up. So every byte string
@@ -10,7 +10,7 @@
 // replays them without the fuzzer.
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -20,7 +20,7 @@
 
 namespace dexrot::fuzz {
 
-class FdpSource final : public support::Source {
+class FdpSource final : public claims::Source {
  public:
   explicit FdpSource(FuzzedDataProvider& fdp) : fdp_(fdp) {}
 
@@ -41,11 +41,11 @@ class FdpSource final : public support::Source {
   }
 
   std::size_t remaining_bytes() { return fdp_.remaining_bytes(); }
-  const support::Choices& drawn() const { return drawn_; }
+  const claims::Choices& drawn() const { return drawn_; }
 
  private:
   FuzzedDataProvider& fdp_;
-  support::Choices drawn_;
+  claims::Choices drawn_;
 };
 
 }  // namespace dexrot::fuzz

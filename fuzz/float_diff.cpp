@@ -9,7 +9,7 @@
 // is written by float_foil from fixed seeds. Findings that abort: the exact
 // side throws anything but InputError, or the oracle's answer differs from
 // the core's values (float_model.cpp: oracle_agrees).
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 #include "fdp_source.hpp"
 #include "float_model.hpp"
 #include "harness.hpp"
@@ -41,7 +41,7 @@ void record(FloatKind kind, const json& query, const FloatVerdict& v) {
   if (!dir || !*dir) return;
   std::string text = query.dump();
   char name[32];
-  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(dexrot::support::fnv1a(text)));
+  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(dexrot::claims::fnv1a(text)));
   auto path = std::filesystem::path(dir) / float_claim_id(kind) / (v.flavor() + "-" + name + ".json");
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);

@@ -7,7 +7,7 @@
 // seed splitmix(splitmix(S ^ fnv1a(K)) + c), as `dexrot verify` does), compares
 // the exact decision with the double one, and groups the disagreements by
 // flavor (exact answer, double answer). The first case of each flavor is
-// shrunk (support::shrink_choices, deterministic) to a locally minimal case
+// shrunk (claims::shrink_choices, deterministic) to a locally minimal case
 // of the same flavor, and at most K = 3 flavors are written to
 // DIR/<kind>/exact_<a>__double_<b>.json, after removing DIR/<kind>/: the
 // smallest query of each distinct exact answer first (smallest first), then
@@ -15,7 +15,7 @@
 // files, byte for byte (tools/regen-corpus.sh, ctest corpus_regeneration_clean).
 #include "float_model.hpp"
 
-#include "dexrot/support/shrink.hpp"
+#include "dexrot/claims/shrink.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -33,7 +33,7 @@
 namespace {
 
 using namespace dexrot::fuzz;
-using dexrot::support::Choices;
+using dexrot::claims::Choices;
 
 constexpr std::size_t kDefaultCases = 4000;
 constexpr std::uint64_t kDefaultSeed = 1;
@@ -48,7 +48,7 @@ struct Found {
 /// The verdict of the case replayed from `choices` (nullopt if it threw).
 std::optional<std::pair<json, FloatVerdict>> replay(FloatKind kind, const Choices& choices) {
   try {
-    dexrot::support::ReplaySource src(choices);
+    dexrot::claims::ReplaySource src(choices);
     json q = float_case(kind, src);
     return std::make_pair(q, float_compare(kind, q));
   } catch (const std::exception&) {
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     std::map<std::string, Found> flavors;
     std::size_t valid = 0, disagree = 0;
     for (std::size_t c = 0; c < cases; ++c) {
-      dexrot::support::PrngSource src(dexrot::support::case_seed(seed, id, c));  // as dexrot verify does
+      dexrot::claims::PrngSource src(dexrot::claims::case_seed(seed, id, c));  // as dexrot verify does
       json q = float_case(kind, src);
       FloatVerdict v = float_compare(kind, q);
       if (!v.valid) continue;
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     std::vector<Entry> entries;
     for (const auto& [flavor, f] : flavors) {
       const std::string want = flavor;
-      Choices shrunk = dexrot::support::shrink_choices(f.choices, [&](const Choices& ch) {
+      Choices shrunk = dexrot::claims::shrink_choices(f.choices, [&](const Choices& ch) {
         auto r = replay(kind, ch);
         return r && r->second.disagree() && r->second.flavor() == want;
       });

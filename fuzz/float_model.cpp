@@ -7,7 +7,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/regions.hpp"
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <algorithm>
@@ -19,9 +19,9 @@
 
 namespace dexrot::fuzz {
 
-using support::Pt;
-using support::Q;
-using support::Source;
+using claims::Pt;
+using claims::Q;
+using claims::Source;
 using io::to_json;
 
 namespace {
@@ -202,7 +202,7 @@ void compare_pusher(FloatKind kind, const json& q, FloatVerdict& v) {
   check_tracking_edge(g, k);
   Pose<Q> pose = g.pose_at(io::rational_field<Q>(q, "t"));
   Q sC = io::rational_field<Q>(q, "sC");
-  if (!support::in_unit_interval(sC)) throw InputError(ErrorCode::not_on_edge, "sC must lie in [0, 1]");
+  if (!claims::in_unit_interval(sC)) throw InputError(ErrorCode::not_on_edge, "sC must lie in [0, 1]");
   const auto ek = static_cast<std::size_t>(k);
   Pt C_body = g.polygon().edge_point(ek, sC);
   TrackingState<Q> st = tracking_state(g, ek, pose);
@@ -308,22 +308,22 @@ void compare_events(const json& q, FloatVerdict& v) {
 /// A track query with a pusher parameter sC on e_k; choice 0 puts the pusher
 /// exactly at the tracking foot M (when M is on e_k): the rest configuration.
 json pusher_case(Source& src) {
-  json q = support::grip_query(src, "track", true);
-  Q sC = support::gen_unit_parameter(src);
+  json q = claims::grip_query(src, "track", true);
+  Q sC = claims::gen_unit_parameter(src);
   if (src.pick(3) == 0) {
     Grip<Q> g = io::grip_from_query<Q>(q);
     auto k = static_cast<std::size_t>(io::index_field(q, "k"));
     Q sM = tracking_state(g, k, g.pose_at(io::rational_field<Q>(q, "t"))).s_M;
-    if (support::in_unit_interval(sM)) sC = sM;
+    if (claims::in_unit_interval(sM)) sC = sM;
   }
   q["sC"] = to_json(sC);
   return q;
 }
 
 json region_case(Source& src) {
-  std::vector<Pt> verts = support::gen_polygon(src);
+  std::vector<Pt> verts = claims::gen_polygon(src);
   ConvexPolygon<Q> poly(verts);
-  support::EdgeChoice e = support::gen_edges(src, poly);
+  claims::EdgeChoice e = claims::gen_edges(src, poly);
   return {{"op", "regions"}, {"polygon", to_json(verts)}, {"i", e.i}, {"j", e.j}, {"k", e.k}};
 }
 
@@ -335,13 +335,13 @@ json reach_case(Source& src) {
   std::size_t which = src.pick(claims.size() + 1);
   if (which > 0) {
     const auto& [id, reading] = claims[which - 1];
-    if (const support::Claim* c = support::find_claim(id, reading)) {
+    if (const claims::Claim* c = claims::find_claim(id, reading)) {
       json q = c->generate(src);
       for (const char* extra : {"target", "from", "construction"}) q.erase(extra);
       return q;
     }
   }
-  json q = support::grip_query(src, "reach", true);
+  json q = claims::grip_query(src, "reach", true);
   q.erase("t");
   q["sense"] = src.coin() ? "cw" : "ccw";
   return q;

@@ -25,7 +25,7 @@
 //                         "not_concurrent"                 (op track + sC)
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -51,7 +51,7 @@ std::string float_op(FloatKind kind);
 
 /// A case of the kind drawn from `src`: an oracle query (the exact core may
 /// still reject it, e.g. a reach start whose tracking foot is off its edge).
-json float_case(FloatKind kind, support::Source& src);
+json float_case(FloatKind kind, claims::Source& src);
 
 struct FloatVerdict {
   bool valid = false;  ///< the exact core accepts the query

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dexrot/support/corpus.hpp"
+#include "dexrot/claims/corpus.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<fs::path> float_entries() {
-  return dexrot::support::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples", "float.");
+  return dexrot::claims::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples", "float.");
 }
 
 TEST(FloatCorpus, EveryEntryStillShowsTheDisagreement) {

@@ -13,16 +13,16 @@
 
 namespace dexrot::fuzz {
 
-using support::Claim;
-using support::Outcome;
+using claims::Claim;
+using claims::Outcome;
 
-void fail(std::string_view harness, std::string_view what, const json& query, const support::Choices* choices) {
+void fail(std::string_view harness, std::string_view what, const json& query, const claims::Choices* choices) {
   std::cerr << "\n==== dexrot fuzz finding (" << harness << "): " << what << "\n";
   if (!query.is_null())
     std::cerr << "oracle query (paste into `dexrot oracle`):\n"
               << query.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
   if (choices) {
-    std::cerr << "generator choices (support::ReplaySource):";
+    std::cerr << "generator choices (claims::ReplaySource):";
     for (auto c : *choices) std::cerr << ' ' << c;
     std::cerr << "\n";
   }
@@ -32,9 +32,9 @@ void fail(std::string_view harness, std::string_view what, const json& query, co
 
 std::vector<const Claim*> holding_claims_of(std::string_view harness, std::initializer_list<std::string_view> groups) {
   std::vector<const Claim*> out;
-  for (const auto& c : support::all_claims())
+  for (const auto& c : claims::all_claims())
     for (std::string_view g : groups)
-      if (c.group == g && c.found == support::Found::holds) out.push_back(&c);
+      if (c.group == g && c.found == claims::Found::holds) out.push_back(&c);
   if (out.empty()) fail(harness, "the registry has no holding reading in the harness's groups");
   return out;
 }

@@ -9,7 +9,7 @@
 // input as a crash artifact; the ctest test fails).
 #pragma once
 
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/claims.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,12 +28,12 @@ using json = nlohmann::json;
 /// not null) and the generator choices (when given: ReplaySource replays
 /// them), then aborts.
 [[noreturn]] void fail(std::string_view harness, std::string_view what, const json& query = json(),
-                       const support::Choices* choices = nullptr);
+                       const claims::Choices* choices = nullptr);
 
 /// Every reading of the registry's `groups` (Claim::group) that the suite
 /// found to hold: a harness fuzzes a whole group, so a new holding reading is
 /// fuzzed without touching the harness. Aborts when the groups hold none.
-std::vector<const support::Claim*> holding_claims_of(std::string_view harness,
+std::vector<const claims::Claim*> holding_claims_of(std::string_view harness,
                                                      std::initializer_list<std::string_view> groups);
 
 /// The structured harness body: the bytes pick one of `claims` and decode
@@ -42,7 +42,7 @@ std::vector<const support::Claim*> holding_claims_of(std::string_view harness,
 ///  - the hypothesis is met and the claim does not hold,
 ///  - the hypothesis is met and the oracle answers the query with an error,
 ///    or with values other than the check's witness.oracle fields.
-void run_claim_group(std::string_view harness, const std::vector<const support::Claim*>& claims,
+void run_claim_group(std::string_view harness, const std::vector<const claims::Claim*>& claims,
                      const std::uint8_t* data, std::size_t size);
 
 /// The error codes an answer may carry (SPEC 4 / ORACLE.md), internal excepted.

@@ -6,8 +6,8 @@
 //
 // tools/fuzz.sh seed oracle_lines writes them to the work corpus and merges
 // the coverage-adding ones into corpus/fuzz/oracle_lines/.
-#include "dexrot/support/source.hpp"
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/source.hpp"
+#include "dexrot/claims/claims.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -42,15 +42,15 @@ int main(int argc, char** argv) {
       R"({"op":"nope","id":{"a":null}})",
   };
   std::uint64_t seed = 1;
-  for (const auto& c : dexrot::support::all_claims())
+  for (const auto& c : dexrot::claims::all_claims())
     for (std::size_t n = 0; n < per_claim; ++n) {
-      dexrot::support::PrngSource src(seed++);
+      dexrot::claims::PrngSource src(seed++);
       lines.push_back(c.generate(src).dump());
     }
   for (const auto& l : lines) {
     std::string text = l.back() == '\n' ? l : l + "\n";
     char name[32];
-    std::snprintf(name, sizeof name, "seed-%016llx", static_cast<unsigned long long>(dexrot::support::fnv1a(text)));
+    std::snprintf(name, sizeof name, "seed-%016llx", static_cast<unsigned long long>(dexrot::claims::fnv1a(text)));
     std::ofstream(dir / name, std::ios::binary) << text;
   }
   std::cout << "wrote " << lines.size() << " seed queries to " << dir.string() << "\n";

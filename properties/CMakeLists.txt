@@ -3,11 +3,11 @@
 include(GoogleTest)
 
 add_library(dexrot_rc_main STATIC rc_main.cpp)
-target_link_libraries(dexrot_rc_main PUBLIC GTest::gtest rapidcheck dexrot::support)
+target_link_libraries(dexrot_rc_main PUBLIC GTest::gtest rapidcheck dexrot::claims)
 
 function(dexrot_property name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dexrot::support dexrot::io dexrot_rc_main rapidcheck)
+  target_link_libraries(${name} PRIVATE dexrot::claims dexrot::io dexrot_rc_main rapidcheck)
   target_compile_definitions(${name} PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

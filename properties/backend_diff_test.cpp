@@ -6,13 +6,13 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/small_rational.hpp"
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/claims.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace dexrot;
-using namespace dexrot::support;
+using namespace dexrot::claims;
 
 namespace {
 

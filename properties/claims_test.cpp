@@ -6,7 +6,7 @@
 // sub-case) fails as vacuous.
 #include "props.hpp"
 
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/claims.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -16,7 +16,7 @@
 #include <iostream>
 #include <set>
 
-using namespace dexrot::support;
+using namespace dexrot::claims;
 
 namespace {
 
@@ -36,10 +36,10 @@ class ClaimTest : public testing::TestWithParam<const Claim*> {};
 
 }  // namespace
 
-namespace dexrot::support {
+namespace dexrot::claims {
 // gtest prints the parameter of a failing test with this.
 void PrintTo(const Claim* c, std::ostream* os) { *os << c->label(); }
-}  // namespace dexrot::support
+}  // namespace dexrot::claims
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_containing.hpp"
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/generators.hpp"
+#include "dexrot/claims/generators.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -18,7 +18,7 @@
 #include <map>
 
 using namespace dexrot;
-using namespace dexrot::support;
+using namespace dexrot::claims;
 
 namespace {
 

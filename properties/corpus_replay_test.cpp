@@ -3,8 +3,8 @@
 // in witness.oracle, and the claim's check, run on the input, still meets the
 // hypothesis, still fails, and reproduces the witness exactly.
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/claims.hpp"
-#include "dexrot/support/corpus.hpp"
+#include "dexrot/claims/claims.hpp"
+#include "dexrot/claims/corpus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <set>
 
-using namespace dexrot::support;
+using namespace dexrot::claims;
 namespace fs = std::filesystem;
 
 namespace {

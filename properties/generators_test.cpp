@@ -3,7 +3,7 @@
 // for the Pythagorean family, triangles with the requested angle kinds.
 #include "props.hpp"
 
-#include "dexrot/support/generators.hpp"
+#include "dexrot/claims/generators.hpp"
 
 #include <CGAL/boost_mp.h>
 #include <CGAL/Simple_cartesian.h>
@@ -13,7 +13,7 @@
 #include <rapidcheck.h>
 
 using namespace dexrot;
-using namespace dexrot::support;
+using namespace dexrot::claims;
 
 namespace {
 

@@ -2,7 +2,7 @@
 // RapidCheck generator of choice vectors that every instance is decoded from.
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 
 #include <rapidcheck.h>
 
@@ -23,15 +23,15 @@ inline std::size_t case_count() {
 }
 
 /// The source of case `index` of the stream `name` (a claim label or a test
-/// name), seeded as `dexrot verify` seeds its cases (support::case_seed).
-inline support::PrngSource case_source(std::string_view name, std::size_t index, std::uint64_t seed = 0x5eed) {
-  return support::PrngSource(support::case_seed(seed, name, index));
+/// name), seeded as `dexrot verify` seeds its cases (claims::case_seed).
+inline claims::PrngSource case_source(std::string_view name, std::size_t index, std::uint64_t seed = 0x5eed) {
+  return claims::PrngSource(claims::case_seed(seed, name, index));
 }
 
 /// A shrinkable choice vector for a ReplaySource (RapidCheck shrinks it
 /// towards fewer and smaller choices, i.e. towards simpler instances).
-inline support::Choices any_choices() {
-  return *rc::gen::container<support::Choices>(rc::gen::inRange<std::uint64_t>(0, 1u << 16));
+inline claims::Choices any_choices() {
+  return *rc::gen::container<claims::Choices>(rc::gen::inRange<std::uint64_t>(0, 1u << 16));
 }
 
 }  // namespace dexrot::props

@@ -17,7 +17,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/io/ops_robust.hpp"
-#include "dexrot/support/corpus.hpp"
+#include "dexrot/claims/corpus.hpp"
 #include "dexrot/survival.hpp"
 
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ namespace {
 
 std::vector<json> robust_entries() {
   std::vector<json> out;
-  for (const auto& p : support::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples")) {
+  for (const auto& p : claims::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples")) {
     std::ifstream in(p);
     json e = json::parse(in);
     if (e.at("input").at("op") == "robust") {

@@ -1,9 +1,3 @@
-# dexrot_io: JSON conversions of exact values and the JSON Lines oracle
-# (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
-add_library(dexrot_io STATIC io/json_io.cpp io/oracle.cpp io/ops_containing.cpp io/ops_blocking.cpp io/ops_gait.cpp io/ops_robust.cpp io/budget.cpp io/ops_friction.cpp)
-add_library(dexrot::io ALIAS dexrot_io)
-target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>)
-target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
 
 # dexrot draw (tools/dexrot/draw.cpp, the entry, and its pieces in dexrot/draw/):
 # exact to decimal, text, the scene model, one builder file per op group (as
@@ -21,7 +15,7 @@ if(DEXROT_BUILD_TOOLS)
   target_include_directories(dexrot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
   target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
   add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
-  target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::support)
+  target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::claims)
   # verify's shard reports name the build; merge refuses shards of another one.
   target_compile_definitions(dexrot PRIVATE DEXROT_VERSION="${PROJECT_VERSION}")
   find_package(Threads REQUIRED)
@@ -30,19 +24,12 @@ if(DEXROT_BUILD_TOOLS)
 endif()
 
 if(DEXROT_BUILD_TESTS)
-  add_executable(oracle_test io/oracle_test.cpp)
-  target_link_libraries(oracle_test PRIVATE dexrot::io GTest::gtest_main)
   include(GoogleTest)
-  gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
   # dexrot draw: SVG pictures of queries and of every corpus entry.
   add_executable(draw_test dexrot/draw_test.cpp ${DEXROT_DRAW_SOURCES})
   target_link_libraries(draw_test PRIVATE dexrot::io GTest::gtest_main)
   target_compile_definitions(draw_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
   gtest_discover_tests(draw_test DISCOVERY_TIMEOUT 60)
-  # regions, reach, decide, gait, containing_triangles through the oracle.
-  add_executable(ops_blocking_test io/ops_blocking_test.cpp)
-  target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
-  gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
   # Issue 11's reproducers and the worst known query of each op with their
   # bounds (ctest -L adversarial, tools/adversarial.sh).
   if(TARGET dexrot_cli)
@@ -50,10 +37,6 @@ if(DEXROT_BUILD_TESTS)
     target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io GTest::gtest_main)
     gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
   endif()
-  # frictional force_closure and critical_friction through the oracle.
-  add_executable(ops_friction_test io/ops_friction_test.cpp)
-  target_link_libraries(ops_friction_test PRIVATE dexrot::io GTest::gtest_main)
-  gtest_discover_tests(ops_friction_test DISCOVERY_TIMEOUT 60)
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
   add_test(NAME verify_smoke

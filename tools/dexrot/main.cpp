@@ -5,7 +5,7 @@
 
 #include "dexrot/field.hpp"
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/claims.hpp"
+#include "dexrot/claims/claims.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd.kind == Kind::claims) {
-    for (const auto& c : dexrot::support::all_claims())
-      std::cout << c.label() << "  (op " << c.op << ", expected " << dexrot::support::expectation_name(c.expected)
+    for (const auto& c : dexrot::claims::all_claims())
+      std::cout << c.label() << "  (op " << c.op << ", expected " << dexrot::claims::expectation_name(c.expected)
                 << ")\n    " << c.statement << "\n";
     return 0;
   }

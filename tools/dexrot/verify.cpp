@@ -1,7 +1,7 @@
 // verify.cpp - `dexrot verify` and `dexrot merge` (verify.hpp).
 //
 // Determinism (issue 10, "verify on all cores", "past one machine"): case c of
-// a reading is seeded by support::case_seed(seed, label, c) alone, so it is the
+// a reading is seeded by claims::case_seed(seed, label, c) alone, so it is the
 // same case whichever thread, shard or machine runs it. What the cases give is
 // joined by Part::absorb, which is commutative: tallies add, and the failures
 // kept for shrinking are the first kShrinkStarts *by case index*. So -j N,
@@ -22,8 +22,8 @@
 #include "draw.hpp"
 
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/support/claims.hpp"
-#include "dexrot/support/shrink.hpp"
+#include "dexrot/claims/claims.hpp"
+#include "dexrot/claims/shrink.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -52,9 +52,9 @@
 
 namespace dexrot::tool {
 
-using support::Claim;
-using support::json;
-using support::Outcome;
+using claims::Claim;
+using claims::json;
+using claims::Outcome;
 
 namespace {
 
@@ -65,7 +65,7 @@ constexpr const char* kShardFormat = "dexrot verify shard report 1";
 /// A failing case: its index and the choices it drew.
 struct Found {
   std::size_t index = 0;
-  support::Choices choices;
+  claims::Choices choices;
 };
 
 /// Appends `more` to `into` and keeps the first kShrinkStarts by case index.
@@ -77,7 +77,7 @@ void keep_first(std::vector<Found>& into, std::vector<Found>&& more) {
 
 /// What some of the cases of one reading gave (a chunk, a shard, or all).
 struct Part {
-  support::Tally tally;
+  claims::Tally tally;
   std::vector<Found> failures, clean_failures;  ///< the first kShrinkStarts by case index
   std::size_t errors = 0;                       ///< cases whose generator or check threw
   std::size_t first_error_case = 0;             ///< the lowest such case (when errors > 0)
@@ -106,9 +106,9 @@ Part run_cases(const Claim& claim, std::uint64_t seed, std::size_t begin, std::s
   const auto start = std::chrono::steady_clock::now();
   const std::string label = claim.label();
   for (std::size_t c = begin; c < end; c += stride) {
-    support::PrngSource src(support::case_seed(seed, label, c));
+    claims::PrngSource src(claims::case_seed(seed, label, c));
     try {
-      Outcome o = support::run_case(claim, src);
+      Outcome o = claims::run_case(claim, src);
       p.tally.add(o);
       if (o.hypothesis && !o.holds) {
         if (p.failures.size() < kShrinkStarts) p.failures.push_back({c, src.drawn()});
@@ -203,10 +203,10 @@ struct Row {
 
 /// True iff the case replayed from `choices` meets the hypothesis and fails
 /// (and, with `nondegenerate`, has no degeneracy).
-bool fails_on(const Claim& claim, const support::Choices& choices, bool nondegenerate = false) {
-  support::ReplaySource src(choices);
+bool fails_on(const Claim& claim, const claims::Choices& choices, bool nondegenerate = false) {
+  claims::ReplaySource src(choices);
   try {
-    Outcome o = support::run_case(claim, src);
+    Outcome o = claims::run_case(claim, src);
     return o.hypothesis && !o.holds && (!nondegenerate || o.degeneracies.empty());
   } catch (const std::exception&) {
     return false;
@@ -214,18 +214,18 @@ bool fails_on(const Claim& claim, const support::Choices& choices, bool nondegen
 }
 
 /// The size of a case: the length of its oracle query, then its choices.
-std::pair<std::size_t, support::Choices> case_size(const Claim& claim, const support::Choices& choices) {
-  support::ReplaySource src(choices);
+std::pair<std::size_t, claims::Choices> case_size(const Claim& claim, const claims::Choices& choices) {
+  claims::ReplaySource src(choices);
   return {claim.generate(src).dump().size(), choices};
 }
 
 /// Shrinks each recorded failure and keeps the smallest (deterministic).
-std::pair<support::Choices, std::size_t> smallest_counterexample(const Claim& claim, const std::vector<Found>& failures,
+std::pair<claims::Choices, std::size_t> smallest_counterexample(const Claim& claim, const std::vector<Found>& failures,
                                                                  bool nondegenerate) {
-  std::optional<std::pair<support::Choices, std::size_t>> best;
+  std::optional<std::pair<claims::Choices, std::size_t>> best;
   for (const auto& [index, choices] : failures) {
-    support::Choices shrunk = support::shrink_choices(
-        choices, [&](const support::Choices& ch) { return fails_on(claim, ch, nondegenerate); });
+    claims::Choices shrunk = claims::shrink_choices(
+        choices, [&](const claims::Choices& ch) { return fails_on(claim, ch, nondegenerate); });
     if (!best || case_size(claim, shrunk) < case_size(claim, best->first)) best = {shrunk, index};
   }
   return *best;
@@ -237,11 +237,11 @@ std::string slug(const std::string& s) {
   return out;
 }
 
-json corpus_entry(const Claim& claim, const support::Choices& choices, std::uint64_t seed, std::size_t cases,
+json corpus_entry(const Claim& claim, const claims::Choices& choices, std::uint64_t seed, std::size_t cases,
                   std::size_t case_index, Outcome* outcome = nullptr) {
-  support::ReplaySource src(choices);
+  claims::ReplaySource src(choices);
   json query;
-  Outcome o = support::run_case(claim, src, &query);
+  Outcome o = claims::run_case(claim, src, &query);
   if (outcome) *outcome = o;
   json entry;
   entry["claim"] = claim.id;
@@ -296,7 +296,7 @@ std::string fixed(double v, int digits) {
 }
 
 /// The table's verdict on degeneracy for a row.
-std::string nondegenerate_text(const Claim& claim, const support::Tally& t) {
+std::string nondegenerate_text(const Claim& claim, const claims::Tally& t) {
   if (!claim.assesses_degeneracy) return t.failures ? "not assessed" : "-";
   if (!t.failures) return "-";
   if (!t.nondegenerate_failures) return "none: fails only in degenerate cases";
@@ -306,7 +306,7 @@ std::string nondegenerate_text(const Claim& claim, const support::Tally& t) {
 /// The readings --only selects, in SPEC 2 order.
 std::vector<const Claim*> select_claims(const std::string& only) {
   std::vector<const Claim*> selected;
-  for (const auto& c : support::all_claims())
+  for (const auto& c : claims::all_claims())
     if (only.empty() || c.label().find(only) != std::string::npos) selected.push_back(&c);
   return selected;
 }
@@ -317,10 +317,10 @@ std::vector<const Claim*> select_claims(const std::string& only) {
 std::string claims_fingerprint(const std::vector<const Claim*>& selected, std::uint64_t seed) {
   std::string text;
   for (const Claim* c : selected) {
-    text += c->label() + '\n' + c->statement + '\n' + c->op + '\n' + support::expectation_name(c->expected) + '\n' +
+    text += c->label() + '\n' + c->statement + '\n' + c->op + '\n' + claims::expectation_name(c->expected) + '\n' +
             std::to_string(c->case_factor) + (c->assesses_degeneracy ? " degeneracy\n" : "\n");
     for (const auto& t : c->required_tags) text += "requires " + t + '\n';
-    support::PrngSource src(support::case_seed(seed, c->label(), 0));
+    claims::PrngSource src(claims::case_seed(seed, c->label(), 0));
     try {
       text += c->generate(src).dump() + '\n';
     } catch (const std::exception& e) {
@@ -328,7 +328,7 @@ std::string claims_fingerprint(const std::vector<const Claim*>& selected, std::u
     }
   }
   std::ostringstream hex;
-  hex << std::hex << std::setw(16) << std::setfill('0') << support::fnv1a(text);
+  hex << std::hex << std::setw(16) << std::setfill('0') << claims::fnv1a(text);
   return hex.str();
 }
 
@@ -448,7 +448,7 @@ int finish(std::vector<Row>& rows, const Finish& f) {
   std::ostringstream head;
   head << "| claim | fairest reading | verdict | why this reading | variants |\n|---|---|---|---|---|\n";
   json headline_json = json::array();
-  for (const auto& h : support::headlines()) {
+  for (const auto& h : claims::headlines()) {
     const Row* main = nullptr;
     for (const auto& r : rows)
       if (r.claim->label() == h.label) main = &r;
@@ -477,10 +477,10 @@ int finish(std::vector<Row>& rows, const Finish& f) {
   json timing_readings = json::array();
   int exit_code = 0;
   for (const auto& r : rows) {
-    const support::Tally& t = r.part.tally;
+    const claims::Tally& t = r.part.tally;
     std::string tags;
     for (const auto& [tag, count] : t.tags) tags += (tags.empty() ? "" : ", ") + tag + ": " + std::to_string(count);
-    md << "| " << r.claim->id << " | " << r.claim->reading << " | " << support::expectation_name(r.claim->expected)
+    md << "| " << r.claim->id << " | " << r.claim->reading << " | " << claims::expectation_name(r.claim->expected)
        << " | " << t.cases << " | " << t.hypothesis << " | **" << r.verdict << "**"
        << (t.failures ? " (" + std::to_string(t.failures) + " failing)" : "") << " | "
        << nondegenerate_text(*r.claim, t) << " | " << tags << " | "
@@ -490,7 +490,7 @@ int finish(std::vector<Row>& rows, const Finish& f) {
         {{"claim", r.claim->id},
          {"reading", r.claim->reading},
          {"statement", r.claim->statement},
-         {"expected", support::expectation_name(r.claim->expected)},
+         {"expected", claims::expectation_name(r.claim->expected)},
          {"cases", t.cases},
          {"hypothesis_met", t.hypothesis},
          {"failures", t.failures},
@@ -549,7 +549,7 @@ int finish(std::vector<Row>& rows, const Finish& f) {
   return exit_code;
 }
 
-json tally_json(const support::Tally& t) {
+json tally_json(const claims::Tally& t) {
   return {{"cases", t.cases},
           {"hypothesis", t.hypothesis},
           {"failures", t.failures},
@@ -566,7 +566,7 @@ json found_json(const std::vector<Found>& found) {
 /// found_json read back; throws json::exception or std::runtime_error when malformed.
 std::vector<Found> found_of(const json& j) {
   std::vector<Found> out;
-  for (const auto& f : j) out.push_back({f.at("case").get<std::size_t>(), f.at("choices").get<support::Choices>()});
+  for (const auto& f : j) out.push_back({f.at("case").get<std::size_t>(), f.at("choices").get<claims::Choices>()});
   if (out.size() > kShrinkStarts) throw std::runtime_error("more than " + std::to_string(kShrinkStarts) + " failures");
   return out;
 }

@@ -5,13 +5,13 @@
 // them valid. Choice 0 everywhere gives the simplest instance.
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 #include "dexrot/polygon.hpp"
 
 #include <ostream>
 #include <vector>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using Q = Rational;
 using Pt = Point2<Q>;
@@ -70,4 +70,4 @@ EdgeChoice gen_edges(Source& src, const ConvexPolygon<Q>& poly);
 
 std::ostream& operator<<(std::ostream& os, const std::vector<Pt>& poly);
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

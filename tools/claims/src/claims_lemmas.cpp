@@ -1,6 +1,6 @@
 // claims_lemmas.cpp - the checks behind lemmas 1-2, corollaries 1.1 and 2.1
 // and the force-closure claim (SPEC 2). Each check cites what it verifies.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include <optional>
 
@@ -10,7 +10,7 @@
 #include <CGAL/boost_mp.h>
 #include <CGAL/Simple_cartesian.h>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -431,4 +431,4 @@ std::vector<Claim> lemma_claims() {
 }
 
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -1,4 +1,4 @@
-#include "dexrot/support/generators.hpp"
+#include "dexrot/claims/generators.hpp"
 
 #include <CGAL/boost_mp.h>
 #include <CGAL/Simple_cartesian.h>
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <iterator>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 Q gen_unit_parameter(Source& src, int max_den) {
   auto q = 1 + src.range(0, max_den - 1);
@@ -248,4 +248,4 @@ std::ostream& operator<<(std::ostream& os, const std::vector<Pt>& poly) {
   return os << ']';
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -1,6 +1,6 @@
-#include "dexrot/support/shrink.hpp"
+#include "dexrot/claims/shrink.hpp"
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 Choices shrink_choices(Choices best, const std::function<bool(const Choices&)>& still_fails, std::size_t budget) {
   std::size_t calls = 0;
@@ -40,4 +40,4 @@ Choices shrink_choices(Choices best, const std::function<bool(const Choices&)>& 
   return best;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

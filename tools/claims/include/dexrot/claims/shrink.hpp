@@ -7,15 +7,15 @@
 // byte-for-byte reproducible.
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 
 #include <functional>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 /// Returns a locally minimal vector for which `still_fails` is true. `budget`
 /// bounds the number of calls to `still_fails`.
 Choices shrink_choices(Choices failing, const std::function<bool(const Choices&)>& still_fails,
                        std::size_t budget = 4000);
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

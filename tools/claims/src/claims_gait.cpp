@@ -5,7 +5,7 @@
 // edge (three concurrent force lines: equilibrium), the blocked end
 // configuration has its three contacts on their edges, consecutive steps hand
 // over as the schedule says, and the requested angle is reached.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
@@ -14,7 +14,7 @@
 #include "dexrot/containing.hpp"
 #include "dexrot/survival.hpp"
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -363,4 +363,4 @@ std::vector<Claim> gait_claims() {
   return c;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

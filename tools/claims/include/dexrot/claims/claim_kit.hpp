@@ -7,14 +7,14 @@
 
 #include "dexrot/force_closure.hpp"
 #include "dexrot/io/json_io.hpp"
-#include "dexrot/support/claims.hpp"
-#include "dexrot/support/generators.hpp"
+#include "dexrot/claims/claims.hpp"
+#include "dexrot/claims/generators.hpp"
 #include "dexrot/survival.hpp"
 #include "dexrot/tracking.hpp"
 
 #include <variant>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 /// A grip query (op `op`) on a random polygon of either family: random edges,
 /// contacts P, Q on their closed edges, a rotation t, and k when `with_k`.
@@ -82,4 +82,4 @@ std::vector<Claim> polygon_claims();
 std::vector<Claim> gait_claims();
 std::vector<Claim> friction_claims();  // claims_friction.cpp: Coulomb contacts (SPEC 2e)
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

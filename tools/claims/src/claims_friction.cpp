@@ -3,7 +3,7 @@
 // monotonicity in mu and the critical coefficient, the abstract's three-finger
 // grip with friction, and the frictionless limit. Each check recomputes from
 // the query with core/include/dexrot/friction.hpp.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include "dexrot/io/ops_friction.hpp"
 
@@ -12,7 +12,7 @@
 
 #include <optional>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -290,4 +290,4 @@ std::vector<Claim> friction_claims() {
   return c;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

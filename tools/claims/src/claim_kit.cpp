@@ -1,8 +1,8 @@
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include <algorithm>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -122,4 +122,4 @@ std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const Cyc
 
 bool in_unit_interval(const Q& s) { return sign_of(s) >= 0 && sign_of(s - 1) <= 0; }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

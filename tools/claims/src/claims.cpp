@@ -1,11 +1,11 @@
 // claims.cpp - the registry of all claims and the tally of their outcomes.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include <map>
 #include <stdexcept>
 #include <utility>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 const char* expectation_name(Expectation e) {
   switch (e) {
@@ -110,4 +110,4 @@ std::string Tally::verdict(const Claim& claim) const {
   return "holds";
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -5,7 +5,7 @@
 // (T.n_bound [actual_chain]) and the mechanics against the model
 // (T.gait_agrees). The ground truth is core/survival.hpp; its step map is
 // checked against first_event, never against the paper's own criterion.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include "dexrot/events.hpp"
 #include "dexrot/gait.hpp"
@@ -15,7 +15,7 @@
 
 #include <map>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -533,4 +533,4 @@ std::vector<Claim> robust_claims() {
   return c;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 /// Every <dir>/<entry>.json under `root` (corpus/counterexamples) whose
 /// folder name starts with `prefix` ("" for all), sorted.
@@ -22,4 +22,4 @@ inline std::vector<std::filesystem::path> corpus_entries(const std::filesystem::
   return out;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 /// A recorded or replayed sequence of choices.
 using Choices = std::vector<std::uint64_t>;
@@ -92,4 +92,4 @@ class ReplaySource final : public Source {
   std::size_t pos_ = 0;
 };
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -1,7 +1,7 @@
 // claims_polygon.cpp - section 2.3: containing triangles (SPEC 2,
 // S2.3.containing_triangle). Definitions (edge-triangle, "minimal" by
 // inclusion) are those of core/include/dexrot/containing.hpp.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include "dexrot/containing.hpp"
 #include "dexrot/io/ops_containing.hpp"
@@ -10,7 +10,7 @@
 #include <array>
 #include <string>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -309,4 +309,4 @@ std::vector<Claim> polygon_claims() {
   return c;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

@@ -9,7 +9,7 @@
 // corpus regenerator and the fuzz harnesses all run these functions.
 #pragma once
 
-#include "dexrot/support/source.hpp"
+#include "dexrot/claims/source.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using json = nlohmann::json;
 
@@ -112,4 +112,4 @@ struct Tally {
   void absorb(const Tally& other);
 };
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims

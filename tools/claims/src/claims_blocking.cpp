@@ -3,7 +3,7 @@
 // T.step_angle are built directly from the regions (random grips would almost
 // never be blocked); L4 starts are built by rotating a blocked configuration
 // back along its own motion, so every start has |PQ| in Delta_{r1,r2}.
-#include "dexrot/support/claim_kit.hpp"
+#include "dexrot/claims/claim_kit.hpp"
 
 #include "dexrot/bracket.hpp"
 #include "dexrot/containing.hpp"
@@ -11,7 +11,7 @@
 #include "dexrot/events.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 
-namespace dexrot::support {
+namespace dexrot::claims {
 
 using io::to_json;
 
@@ -871,4 +871,4 @@ std::vector<Claim> blocking_claims() {
   return c;
 }
 
-}  // namespace dexrot::support
+}  // namespace dexrot::claims
