@@ -11,7 +11,10 @@
 //    argument writes in plain decimal digits (`-n 0x10` meant 16);
 //  - a bad command line (nonzero exit code) without a message, or --help
 //    with a nonzero code;
-//  - two parses of the same arguments that differ.
+//  - two parses of the same arguments that differ (every field of the
+//    command: verify's and merge's options, -j and --shard included);
+//  - verify or merge with -j beyond max_jobs, a --shard K/N outside
+//    1 <= K <= N <= max_shards.
 #include "harness.hpp"
 
 #include "cli.hpp"
@@ -38,14 +41,6 @@ std::string show(const std::vector<std::string>& args) {
   std::string out;
   for (const auto& a : args) out += (out.empty() ? "" : " ") + ("'" + a + "'");
   return out;
-}
-
-bool same(const Command& a, const Command& b) {
-  return a.kind == b.kind && a.exit_code == b.exit_code && a.message == b.message &&
-         a.verify.cases == b.verify.cases && a.verify.seed == b.verify.seed &&
-         a.verify.report_dir == b.verify.report_dir && a.verify.corpus_dir == b.verify.corpus_dir &&
-         a.verify.only == b.verify.only && a.verify.progress == b.verify.progress && a.draw_in == b.draw_in &&
-         a.draw_out == b.draw_out;
 }
 
 }  // namespace
@@ -76,11 +71,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     fail(kHarness, std::string("parse_command_line threw ") + e.what() + "\nargs: " + show(args));
   }
-  if (!same(cmd, dexrot::tool::parse_command_line(args, has_env ? env.c_str() : nullptr)))
+  if (!(cmd == dexrot::tool::parse_command_line(args, has_env ? env.c_str() : nullptr)))
     fail(kHarness, "two parses of the same arguments differ\nargs: " + show(args));
   if (cmd.kind == Command::Kind::exit && cmd.exit_code != 0 && cmd.message.empty())
     fail(kHarness, "a bad command line without a message\nargs: " + show(args));
+  if (cmd.kind == Command::Kind::merge && cmd.merge.jobs > dexrot::tool::max_jobs)
+    fail(kHarness, "merge accepted -j " + std::to_string(cmd.merge.jobs) + "\nargs: " + show(args));
   if (cmd.kind != Command::Kind::verify) return 0;
+  const auto& v = cmd.verify;
+  if (v.jobs > dexrot::tool::max_jobs)
+    fail(kHarness, "verify accepted -j " + std::to_string(v.jobs) + "\nargs: " + show(args));
+  if (v.shards < 1 || v.shards > dexrot::tool::max_shards || v.shard > v.shards || (v.shard == 0 && v.shards != 1))
+    fail(kHarness, "verify accepted shard " + std::to_string(v.shard) + " of " + std::to_string(v.shards) +
+                       "\nargs: " + show(args));
+
   if (cmd.verify.cases < 1 || cmd.verify.cases > dexrot::tool::max_verify_cases)
     fail(kHarness, "verify accepted " + std::to_string(cmd.verify.cases) + " cases\nargs: " + show(args));
   // A number verify took must be written in the arguments as plain decimal

@@ -19,6 +19,7 @@ struct Command {
   VerifyOptions verify;     ///< for Kind::verify (cases in 1..max_verify_cases, progress = !--quiet)
   MergeOptions merge;       ///< for Kind::merge
   std::string draw_in, draw_out;  ///< for Kind::draw
+  bool operator==(const Command&) const = default;  ///< every field (fuzz/verify_args: two parses agree)
 };
 
 /// The most cases per claim `verify -n` takes.

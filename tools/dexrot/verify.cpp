@@ -690,16 +690,9 @@ int run_verify(const VerifyOptions& opts) {
   }
 
   std::vector<Row> rows = make_rows(selected, std::move(parts));
-  Finish f;
-  f.seed = opts.seed;
-  f.cases = opts.cases;
-  f.report_dir = opts.report_dir;
-  f.corpus_dir = opts.corpus_dir;
-  f.jobs = jobs;
-  f.progress = opts.progress;
-  f.who = who;
-  f.timing = {{"jobs", jobs}, {"case_seconds", case_seconds}};
-  return finish(rows, f);
+  return finish(rows, {.seed = opts.seed, .cases = opts.cases, .report_dir = opts.report_dir, .corpus_dir = opts.corpus_dir,
+                       .jobs = jobs, .progress = opts.progress, .who = who,
+                       .timing = {{"jobs", jobs}, {"case_seconds", case_seconds}}});
 }
 
 int run_merge(const MergeOptions& opts) {
@@ -829,16 +822,10 @@ int run_merge(const MergeOptions& opts) {
   json shard_times = json::array();
   for (const Shard& s : shards)
     shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file}, {"wall_seconds", s.doc.value("wall_seconds", 0.0)}});
-  Finish f;
-  f.seed = seed;
-  f.cases = cases;
-  f.report_dir = opts.report_dir;
-  f.corpus_dir = opts.corpus_dir;
-  f.jobs = resolve_jobs(opts.jobs);
-  f.progress = opts.progress;
-  f.who = who;
-  f.timing = {{"jobs", f.jobs}, {"shards", shard_times}};
-  return finish(rows, f);
+  const unsigned jobs = resolve_jobs(opts.jobs);
+  return finish(rows, {.seed = seed, .cases = cases, .report_dir = opts.report_dir, .corpus_dir = opts.corpus_dir,
+                       .jobs = jobs, .progress = opts.progress, .who = who,
+                       .timing = {{"jobs", jobs}, {"shards", shard_times}}});
 }
 
 }  // namespace dexrot::tool

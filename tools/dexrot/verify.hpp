@@ -21,6 +21,7 @@ struct VerifyOptions {
   unsigned jobs = 0;           ///< threads; 0: std::thread::hardware_concurrency()
   std::size_t shard = 0;       ///< 1..shards with --shard K/N; 0: every case
   std::size_t shards = 1;      ///< N of --shard K/N
+  bool operator==(const VerifyOptions&) const = default;
 };
 
 struct MergeOptions {
@@ -29,6 +30,7 @@ struct MergeOptions {
   std::string corpus_dir;
   bool progress = true;
   unsigned jobs = 0;
+  bool operator==(const MergeOptions&) const = default;
 };
 
 /// The most threads -j takes, and the most shards --shard K/N takes.
