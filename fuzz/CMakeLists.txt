@@ -105,5 +105,6 @@ if(TARGET dexrot)
   add_test(NAME corpus_regeneration_clean
            COMMAND bash ${PROJECT_SOURCE_DIR}/tools/regen-corpus.sh --check
                    --dexrot $<TARGET_FILE:dexrot> --float-foil $<TARGET_FILE:float_foil>)
-  set_tests_properties(corpus_regeneration_clean PROPERTIES TIMEOUT 600 LABELS corpus)
+  # ~4 min on 2 quiet cores; the timeout leaves room for a loaded machine (it was hit at load 13).
+  set_tests_properties(corpus_regeneration_clean PROPERTIES TIMEOUT 1200 LABELS corpus)
 endif()
