@@ -19,11 +19,24 @@ json surd_json(const ExtendedSurd<FT>& t) {
   return {{"a", to_json(v.rational_part())}, {"b", to_json(v.coefficient())}, {"r", to_json(v.radicand())}};
 }
 
+/// What an event and the event that ends the motion both say: event, t, and
+/// contact, end (leaves), rotation, angle (when known).
+template <class Event>
+json event_fields(const Event& e) {
+  json j = {{"event", std::string(event_name(e.kind))}, {"t", surd_json(e.t)}};
+  if (e.kind == EventKind::leaves) {
+    j["contact"] = std::string(contact_name(e.contact));
+    j["end"] = e.end;
+  }
+  if (e.rotation) j["rotation"] = to_json(*e.rotation);
+  if (e.angle) j["angle"] = to_json(*e.angle);
+  return j;
+}
+
+}  // namespace
 
 template <class FT>
-json regions_op(const json& query) {
-  ConvexPolygon<FT> poly = polygon_field<FT>(query);
-  auto r = blocking_regions(poly, index_field(query, "i"), index_field(query, "j"), index_field(query, "k"));
+json to_json(const std::optional<BlockingRegions<FT>>& r) {
   if (!r) return {{"exists", false}};
   return {{"exists", true},
           {"r1", json::array({to_json(r->U1), to_json(r->U2)})},
@@ -35,15 +48,49 @@ json regions_op(const json& query) {
 }
 
 template <class FT>
-json candidate_json(const EventCandidate<FT>& c) {
-  json j = {{"event", std::string(event_name(c.kind))}, {"t", surd_json(c.t)}};
-  if (c.kind == EventKind::leaves) {
-    j["contact"] = std::string(contact_name(c.contact));
-    j["end"] = c.end;
+json to_json(const EventCandidate<FT>& c) {
+  return event_fields(c);
+}
+
+template <class FT>
+json to_json(const TrackingEvent<FT>& ev) {
+  json out = event_fields(ev);
+  out["at_start"] = ev.at_start;
+  out["start_blocked_j"] = ev.start_blocked_j;
+  out["start_blocked_i"] = ev.start_blocked_i;
+  out["events"] = json::array();
+  for (const auto& c : ev.events) out["events"].push_back(to_json(c));
+  return out;
+}
+
+template <class FT>
+json to_json(const Decision<FT>& d) {
+  json out = {{"robust", d.robust}, {"cycle", json::array()}, {"triples", d.triples},
+              {"max_iterations", d.max_iterations}};
+  for (const auto& t : d.cycle) out["cycle"].push_back(triple_json(t));
+  if (const auto& w = d.first_repeating_walk) {
+    json chain = json::array();
+    for (const auto& x : w->chain) chain.push_back(triple_json(x));
+    out["walk"] = {{"chain", chain}, {"repeated", w->repeated}, {"iterations", w->iterations}};
   }
-  if (c.rotation) j["rotation"] = to_json(*c.rotation);
-  if (c.angle) j["angle"] = to_json(*c.angle);
-  return j;
+  return out;
+}
+
+#define DEXROT_IO_RESULT_JSON(FT)                                       \
+  template json to_json(const std::optional<BlockingRegions<FT>>&);     \
+  template json to_json(const EventCandidate<FT>&);                     \
+  template json to_json(const TrackingEvent<FT>&);                      \
+  template json to_json(const Decision<FT>&);
+DEXROT_IO_RESULT_JSON(Rational)
+DEXROT_IO_RESULT_JSON(CppRational)
+#undef DEXROT_IO_RESULT_JSON
+
+namespace {
+
+template <class FT>
+json regions_op(const json& query) {
+  ConvexPolygon<FT> poly = polygon_field<FT>(query);
+  return to_json(blocking_regions(poly, index_field(query, "i"), index_field(query, "j"), index_field(query, "k")));
 }
 
 template <class FT>
@@ -51,21 +98,7 @@ json reach_op(const json& query) {
   Grip<FT> grip = grip_from_query<FT>(query);
   long long k = index_field(query, "k");
   grip.polygon().check_index(k, "k");
-  Sense sense = sense_field(query);
-  TrackingEvent<FT> ev = first_event(grip, static_cast<std::size_t>(k), sense);
-  json out = {{"event", std::string(event_name(ev.kind))},
-              {"t", surd_json(ev.t)},
-              {"at_start", ev.at_start},
-              {"start_blocked_j", ev.start_blocked_j},
-              {"start_blocked_i", ev.start_blocked_i},
-              {"events", json::array()}};
-  if (ev.kind == EventKind::leaves) {
-    out["contact"] = std::string(contact_name(ev.contact));
-    out["end"] = ev.end;
-  }
-  if (ev.rotation) out["rotation"] = to_json(*ev.rotation);
-  if (ev.angle) out["angle"] = to_json(*ev.angle);
-  for (const auto& c : ev.events) out["events"].push_back(candidate_json(c));
+  json out = to_json(first_event(grip, static_cast<std::size_t>(k), sense_field(query)));
   auto sense_name = [](std::optional<Sense> s) -> json {
     if (!s) return nullptr;
     return *s == Sense::ccw ? "ccw" : "cw";
@@ -83,15 +116,8 @@ template <class FT>
 json decide_op(const json& query) {
   limit_vertices(query, "decide", max_decide_vertices);
   ConvexPolygon<FT> poly = polygon_field<FT>(query);
-  const Decision<FT> d = decide(RegionGraph<FT>(poly));
-  json out = {{"robust", d.robust}, {"cycle", json::array()}, {"triples", d.triples}, {"n", poly.size()},
-              {"max_iterations", d.max_iterations}};
-  for (const auto& t : d.cycle) out["cycle"].push_back(triple_json(t));
-  if (const auto& w = d.first_repeating_walk) {
-    json chain = json::array();
-    for (const auto& x : w->chain) chain.push_back(triple_json(x));
-    out["walk"] = {{"chain", chain}, {"repeated", w->repeated}, {"iterations", w->iterations}};
-  }
+  json out = to_json(decide(RegionGraph<FT>(poly)));
+  out["n"] = poly.size();
   return out;
 }
 

@@ -93,28 +93,37 @@ template GaitRequest<CppRational> gait_request<CppRational>(const json&);
 namespace {
 
 template <class FT>
+json step_json(const GaitStep<FT>& s, GaitMode mode) {
+  json j = {{"free", s.free_finger},
+            {"fixed", {finger_json(s.fixed_first), finger_json(s.fixed_second)}},
+            {"pusher", finger_json(s.pusher)},
+            {"event", s.partial ? "partial" : std::string(event_name(s.event.kind))},
+            {"partial", s.partial},
+            {"equilibrium_start", s.equilibrium_start},
+            {"equilibrium_end", s.equilibrium_end}};
+  if (s.stopped_short) j["stopped_short"] = true;
+  // Only the step's own rotation: the running total (s.total) is the sum of
+  // the rotations so far, and repeating it made the answer quadratic in the steps.
+  if (s.partial || reaches(s.event, EventKind::blocked_j) || mode == GaitMode::slip) j["rotation"] = to_json(s.rotation);
+  if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
+  if (!s.partial && s.event.kind == EventKind::tie) j["tied"] = detail::tied_names(s.event);
+  if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));
+  return j;
+}
+
+template <class FT>
 json gait_op(const json& query) {
   // The fixed fingers are validated by the core (Grip): on their edges, edges not parallel.
   GaitRequest<FT> q = gait_request<FT>(query);
-  GaitResult<FT> r = run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps);
+  return to_json(run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps), q.mode);
+}
+
+}  // namespace
+
+template <class FT>
+json to_json(const GaitResult<FT>& r, GaitMode mode) {
   json steps = json::array();
-  for (const auto& s : r.steps) {
-    json j = {{"free", s.free_finger},
-              {"fixed", {finger_json(s.fixed_first), finger_json(s.fixed_second)}},
-              {"pusher", finger_json(s.pusher)},
-              {"event", s.partial ? "partial" : std::string(event_name(s.event.kind))},
-              {"partial", s.partial},
-              {"equilibrium_start", s.equilibrium_start},
-              {"equilibrium_end", s.equilibrium_end}};
-    if (s.stopped_short) j["stopped_short"] = true;
-    // Only the step's own rotation: the running total (s.total) is the sum of
-    // the rotations so far, and repeating it made the answer quadratic in the steps.
-    if (s.partial || reaches(s.event, EventKind::blocked_j) || q.mode == GaitMode::slip) j["rotation"] = to_json(s.rotation);
-    if (s.event.kind == EventKind::leaves) j["contact"] = std::string(contact_name(s.event.contact));
-    if (!s.partial && s.event.kind == EventKind::tie) j["tied"] = detail::tied_names(s.event);
-    if (s.end_contacts) j["end_contacts"] = to_json(std::vector<Point2<FT>>(s.end_contacts->begin(), s.end_contacts->end()));
-    steps.push_back(j);
-  }
+  for (const auto& s : r.steps) steps.push_back(step_json(s, mode));
   json out = {{"sense", r.sense == Sense::ccw ? "ccw" : "cw"}, {"reached", r.reached}, {"total", to_json(r.total)},
               {"steps", steps}};
   if (!r.reached) {
@@ -123,6 +132,10 @@ json gait_op(const json& query) {
   }
   return out;
 }
+template json to_json(const GaitResult<Rational>&, GaitMode);
+template json to_json(const GaitResult<CppRational>&, GaitMode);
+
+namespace {
 
 }  // namespace
 

@@ -26,8 +26,10 @@
 //          end_contacts}] (points in the body frame).
 #pragma once
 
+#include "dexrot/decide.hpp"
 #include "dexrot/events.hpp"
 #include "dexrot/gait.hpp"
+#include "dexrot/regions.hpp"
 #include "dexrot/io/oracle.hpp"
 
 namespace dexrot::io {
@@ -39,6 +41,20 @@ Handler regions_handler();
 Handler reach_handler();
 Handler decide_handler();
 Handler gait_handler();  // ops_gait.cpp
+
+// One JSON form per core result (FT = Rational or CppRational): the answers
+// of regions, reach (without towards_Q/P, which come from the grip), decide
+// (without n) and gait are these.
+template <class FT>
+nlohmann::json to_json(const std::optional<BlockingRegions<FT>>& r);  ///< Definitions 1-2
+template <class FT>
+nlohmann::json to_json(const EventCandidate<FT>& e);  ///< one event (SPEC 3)
+template <class FT>
+nlohmann::json to_json(const TrackingEvent<FT>& e);  ///< the event that ends the motion, with the tied ones
+template <class FT>
+nlohmann::json to_json(const Decision<FT>& d);  ///< Lemma 5's graph: cycle, walk
+template <class FT>
+nlohmann::json to_json(const GaitResult<FT>& r, GaitMode mode);  ///< ops_gait.cpp
 
 /// The fields of a gait query, validated (ops_gait.cpp; FT = Rational or CppRational).
 template <class FT>
