@@ -5,8 +5,8 @@
 #    target `dexrot_fuzzers` builds them all.
 #  - otherwise, with tests: the same source linked with replay_main.cpp is a
 #    ctest test fuzz_replay.<harness> replaying corpus/fuzz/<harness>/; plus
-#    the float corpus replay, float_foil (writes corpus/counterexamples/float.*)
-#    and the corpus regeneration check.
+#    the float corpus replay, the float orientation test, float_foil (writes
+#    corpus/counterexamples/float.*) and the corpus regeneration check.
 set(DEXROT_FUZZ_HARNESSES
     oracle_lines      # the JSON Lines front end on any bytes
     claims_lemmas     # L1, C1.1, L2, C2.1 (corrected, rest), force closure k3/k4
@@ -98,6 +98,13 @@ target_link_libraries(float_replay_test PRIVATE dexrot_fuzz_support GTest::gtest
 target_compile_definitions(float_replay_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
 include(GoogleTest)
 gtest_discover_tests(float_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
+
+# The orientation triples of core's exact filter tests defeat the core's
+# orientation on double (the hardness of core/tests/orientation_cases.hpp).
+add_executable(float_orientation_test float_orientation_test.cpp)
+target_include_directories(float_orientation_test PRIVATE ${PROJECT_SOURCE_DIR}/core/tests)
+target_link_libraries(float_orientation_test PRIVATE dexrot_float_foil GTest::gtest_main)
+gtest_discover_tests(float_orientation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
 
 # Regenerating the counterexample corpus (dexrot verify + float_foil) into a
 # temporary folder gives the committed files, byte for byte.

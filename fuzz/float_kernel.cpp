@@ -11,6 +11,7 @@ template class ConvexPolygon<double>;
 template class Grip<double>;
 template struct TrigForm<double>;
 
+template int orientation(const Point2<double>&, const Point2<double>&, const Point2<double>&);
 template Rotation<double> rotation_from_half_tangent(const double&);
 template double concurrency_determinant(const Line2<double>&, const Line2<double>&, const Line2<double>&);
 template Point2<double> tracking_foot(const Grip<double>&, std::size_t, const Pose<double>&);

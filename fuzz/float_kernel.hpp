@@ -26,6 +26,7 @@ extern template class ConvexPolygon<double>;
 extern template class Grip<double>;
 extern template struct TrigForm<double>;
 
+extern template int orientation(const Point2<double>&, const Point2<double>&, const Point2<double>&);
 extern template Rotation<double> rotation_from_half_tangent(const double&);
 extern template double concurrency_determinant(const Line2<double>&, const Line2<double>&, const Line2<double>&);
 extern template Point2<double> tracking_foot(const Grip<double>&, std::size_t, const Pose<double>&);

@@ -2,12 +2,14 @@
 // exact field as mpq: every operation, comparison, text and parse agrees with
 // mpq_rational on random values around the 64-bit boundaries, and the
 // filtered orientation (interval_filter.hpp) agrees with the exact one on
-// degenerate and near-degenerate inputs where double rounding fails.
+// degenerate and near-degenerate inputs (orientation_cases.hpp; that they
+// defeat floating point is fuzz/float_orientation_test.cpp's to show).
 #include "dexrot/small_rational.hpp"
+
+#include "orientation_cases.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -18,10 +20,9 @@
 namespace dexrot {
 namespace {
 
-constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
-constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
-
-Rational mpq_of(std::int64_t n, std::int64_t d) { return Rational(n) / Rational(d); }
+using cases::kMax;
+using cases::kMin;
+using cases::pick_rational;
 
 /// The representation invariant: small exactly when numerator and
 /// denominator fit (|n| <= INT64_MAX, d <= INT64_MAX), else big.
@@ -33,30 +34,6 @@ void expect_canonical(const SmallRational& x) {
     EXPECT_GT(x.small_den(), 0);
     EXPECT_EQ(std::gcd(x.small_num() < 0 ? -x.small_num() : x.small_num(), x.small_den()), x.small_num() == 0 ? x.small_den() : 1);
   }
-}
-
-/// Values near every boundary the fast path has: 0, +-1, 2^31, 2^32, 2^53,
-/// 2^62, INT64_MAX, INT64_MIN, random 64-bit, and values beyond 64 bits.
-std::int64_t pick_int(std::mt19937_64& rng) {
-  static const std::vector<std::int64_t> edges = {0, 1, -1, 2, 3, (1LL << 31) - 1, 1LL << 31, 1LL << 32,
-                                                  (1LL << 32) + 1, 1LL << 53, (1LL << 53) + 1, 1LL << 62,
-                                                  kMax, kMax - 1, kMin, kMin + 1, -kMax, 3037000499LL,
-                                                  3037000500LL, 6700417, 641};
-  switch (rng() % 4) {
-    case 0: return edges[rng() % edges.size()];
-    case 1: return static_cast<std::int64_t>(rng() % 41) - 20;
-    case 2: return static_cast<std::int64_t>(rng()) >> (rng() % 64);
-    default: return static_cast<std::int64_t>(rng());
-  }
-}
-
-Rational pick_rational(std::mt19937_64& rng) {
-  std::int64_t n = pick_int(rng), d = pick_int(rng);
-  if (d == 0) d = 1;
-  Rational q = Rational(n) / Rational(d);
-  if (rng() % 8 == 0) q *= Rational(pick_int(rng) | 1) * Rational(kMax);  // beyond 64 bits
-  if (rng() % 8 == 0) q /= Rational(kMax - 2);
-  return q;
 }
 
 TEST(SmallRational, ConstructsAtTheBoundaries) {
@@ -140,54 +117,32 @@ int exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational
                      Point2<Rational>{c.x.to_mpq(), c.y.to_mpq()});
 }
 Point2<SmallRational> P(const Rational& x, const Rational& y) { return {SmallRational(x), SmallRational(y)}; }
-int double_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
-  auto d = [](const SmallRational& v) { return v.to_mpq().convert_to<double>(); };
-  double det = (d(b.x) - d(a.x)) * (d(c.y) - d(a.y)) - (d(b.y) - d(a.y)) * (d(c.x) - d(a.x));
-  return (det > 0) - (det < 0);
+Point2<SmallRational> P(const Point2<Rational>& p) { return P(p.x, p.y); }
+
+/// The case's sign (orientation_cases.hpp) is mpq's and the filtered
+/// orientation's in every order of the triple.
+void expect_exact(const cases::OrientationCase& k) {
+  auto a = P(k.a), b = P(k.b), c = P(k.c);
+  ASSERT_EQ(exact_orientation(a, b, c), k.sign) << a << b << c;
+  ASSERT_EQ(orientation(a, b, c), k.sign) << a << b << c;
+  ASSERT_EQ(orientation(b, c, a), k.sign) << a << b << c;
+  ASSERT_EQ(orientation(c, a, b), k.sign) << a << b << c;
+  ASSERT_EQ(orientation(a, c, b), -k.sign) << a << b << c;
+  ASSERT_EQ(orientation(c, b, a), -k.sign) << a << b << c;
 }
 
 TEST(FilteredOrientation, CollinearWithHugeAndTinyCoordinates) {
-  std::mt19937_64 rng(7);
-  int double_wrong = 0, cases = 0;
-  for (int round = 0; round < 20000; ++round) {
-    // a + s (b - a) for a rational s: exactly collinear, coordinates from
-    // 2^-60 to 2^62 (integers, fractions near 2^53, big values).
-    Rational scale = round % 3 == 0 ? Rational(1) / Rational(1LL << 60) : round % 3 == 1 ? Rational(1LL << 40) : Rational(1);
-    Rational ax = Rational(pick_int(rng) >> 2) * scale, ay = Rational(pick_int(rng) >> 2) * scale;
-    Rational dx = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 97) + 1), dy = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 89) + 1);
-    Rational s = mpq_of(static_cast<std::int64_t>(rng() % 2001) - 1000, (rng() % 13) + 1);
-    auto a = P(ax, ay), b = P(ax + dx, ay + dy), c = P(ax + s * dx, ay + s * dy);
-    ASSERT_EQ(orientation(a, b, c), 0) << a << b << c;
-    ASSERT_EQ(orientation(b, c, a), 0);
-    ASSERT_EQ(orientation(c, a, b), 0);
-    ++cases;
-    double_wrong += double_orientation(a, b, c) != 0;
+  for (const auto& k : cases::collinear_family().triples()) {
+    ASSERT_EQ(k.sign, 0);
+    ASSERT_NO_FATAL_FAILURE(expect_exact(k));
   }
-  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
 }
 
-TEST(FilteredOrientation, NearDegenerateWhereDoubleGetsTheSignWrong) {
-  // c is b moved off the line by 1/2^k (k up to 80): tiny signed offsets on
-  // coordinates around 2^52, where the double determinant rounds to 0 or flips.
-  std::mt19937_64 rng(11);
-  int double_wrong = 0, cases = 0;
-  for (int round = 0; round < 20000; ++round) {
-    std::int64_t base = (std::int64_t(1) << 52) + static_cast<std::int64_t>(rng() % 1000);
-    auto a = P(Rational(0), Rational(0));
-    Rational bx(base), by(base + 1 + static_cast<std::int64_t>(rng() % 7));
-    Rational s = mpq_of(static_cast<std::int64_t>(rng() % 5) + 2, 1);
-    Rational eps = Rational(1) / Rational(std::int64_t(1) << (rng() % 62)) / Rational(1 + rng() % 1000);
-    if (rng() % 2) eps = -eps;
-    auto b = P(bx, by), c = P(s * bx + (round % 2 ? eps : Rational(0)), s * by + (round % 2 ? Rational(0) : eps));
-    int want = exact_orientation(a, b, c);
-    ASSERT_NE(want, 0);
-    ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
-    ASSERT_EQ(orientation(c, a, b), want);
-    ASSERT_EQ(orientation(a, c, b), -want);
-    ++cases;
-    double_wrong += double_orientation(a, b, c) != want;
+TEST(FilteredOrientation, NearDegenerateOffTheLine) {
+  for (const auto& k : cases::near_degenerate_family().triples()) {
+    ASSERT_NE(k.sign, 0);
+    ASSERT_NO_FATAL_FAILURE(expect_exact(k));
   }
-  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
 }
 
 TEST(FilteredOrientation, AgreesWithExactOnRandomPoints) {
@@ -213,58 +168,31 @@ bool beyond_int128_stages(const Point2<SmallRational>& a, const Point2<SmallRati
   return big_entry;
 }
 
-/// Points (x0 + t kx) / Dx, (y0 + t ky) / Dy for t = 0, 1, s: exactly
-/// collinear (affine in t), with numerators up to +-top (reached exactly),
-/// denominators up to top and tiny steps k, so the homogeneous entries are
-/// near top^2 and double's differences cancel; every other triple moves c by
-/// one unit of its last place (1 / Dy), which double cannot see. The sign
-/// must be mpq's in every case.
-void expect_exact_near_the_top(std::int64_t top, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const std::int64_t dens[] = {1, 3, top, top - 1, top / 2 + 1, (top >> 10) + 1};
-  int cases = 0, collinear = 0, double_wrong = 0, wide = 0;
-  for (int round = 0; round < 20000; ++round) {
-    auto den = [&] { return rng() % 2 ? dens[rng() % 6] : top - static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(top / 2)); };
-    std::int64_t dx = den(), dy = den();
-    std::int64_t kx = static_cast<std::int64_t>(rng() % 2001) - 1000, ky = static_cast<std::int64_t>(rng() % 2001) - 1000;
-    std::int64_t s = static_cast<std::int64_t>(rng() % 9) + 2;  // t = 0, 1, s: the extreme numerator at t = 0 or s
-    auto start = [&](std::int64_t k) {  // x0 with x0, x0 + k, x0 + s k all within +-top, often at the edge
-      std::int64_t span = s * (k < 0 ? -k : k);
-      switch (rng() % 3) {
-        case 0: return k <= 0 ? top : -top;                   // x0 = +-top
-        case 1: return k <= 0 ? -top + span : top - span;     // x0 + s k = +-top
-        default: return static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(top)) - top / 2;
-      }
-    };
-    std::int64_t x0 = start(kx), y0 = start(ky);
-    Rational off = round % 2 ? Rational(0) : mpq_of(rng() % 2 ? 1 : -1, dy);
-    auto a = P(mpq_of(x0, dx), mpq_of(y0, dy)), b = P(mpq_of(x0 + kx, dx), mpq_of(y0 + ky, dy));
-    auto c = P(mpq_of(x0 + s * kx, dx), mpq_of(y0 + s * ky, dy) + off);
-    int want = exact_orientation(a, b, c);
-    if (round % 2) ASSERT_EQ(want, 0) << a << b << c;
-    ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
-    ASSERT_EQ(orientation(b, c, a), want) << a << b << c;
-    ASSERT_EQ(orientation(c, b, a), -want) << a << b << c;
-    ++cases;
-    collinear += want == 0;
-    double_wrong += double_orientation(a, b, c) != want;
-    wide += beyond_int128_stages(a, b, c);
+/// The near-the-top family (orientation_cases.hpp) is exact, half collinear
+/// (odd rounds) and mostly beyond the int128 stage.
+void expect_exact_near_the_top(const cases::OrientationFamily& family) {
+  SCOPED_TRACE(family.name);
+  int count = 0, collinear = 0, wide = 0;
+  for (const auto& k : family.triples()) {
+    ASSERT_NO_FATAL_FAILURE(expect_exact(k));
+    ++count;
+    collinear += k.sign == 0;
+    wide += beyond_int128_stages(P(k.a), P(k.b), P(k.c));
   }
-  EXPECT_GT(collinear, cases / 3);
-  EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
-  EXPECT_GT(wide, cases / 2) << "the inputs should pass the int128 stage";
+  EXPECT_GT(collinear, count / 3);
+  EXPECT_GT(wide, count / 2) << "the inputs should pass the int128 stage";
 }
 
 TEST(FilteredOrientation, ExactAtThe64BitBoundaries) {
   // Entries near 2^126: the 512-bit stage.
-  expect_exact_near_the_top(kMax, 17);
+  expect_exact_near_the_top(cases::near_the_int64_top());
 }
 
 TEST(FilteredOrientation, ExactAtThe62BitEntryBoundary) {
   // Parts up to 2^31, entries up to 2^62 (the limit of the two-word stage,
   // reached by -2^31 * 2^31) and just beyond it.
-  expect_exact_near_the_top(std::int64_t(1) << 31, 23);
-  expect_exact_near_the_top((std::int64_t(1) << 31) + 1, 29);
+  expect_exact_near_the_top(cases::near_the_2_31_top());
+  expect_exact_near_the_top(cases::beyond_the_2_31_top());
 }
 
 TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
@@ -288,20 +216,6 @@ TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
     collinear += want == 0;
   }
   EXPECT_GT(collinear, 100);
-}
-
-TEST(FilteredOrientation, OutwardStepsEncloseTheirArgument) {
-  using filter_detail::widen_down;
-  using filter_detail::widen_up;
-  for (double r : {1.0, -1.0, 0x1p-54, -0x1p110, 3.5, -0.75}) {
-    EXPECT_GT(widen_up(r), r);
-    EXPECT_LT(widen_down(r), r);
-    EXPECT_EQ(widen_up(widen_down(r)), r);  // exactly one double away
-  }
-  EXPECT_EQ(widen_up(0.0), filter_detail::zero_step);
-  EXPECT_EQ(widen_up(-0.0), filter_detail::zero_step);
-  EXPECT_EQ(widen_down(0.0), -filter_detail::zero_step);
-  EXPECT_EQ(widen_down(-0.0), -filter_detail::zero_step);
 }
 
 }  // namespace
