@@ -70,6 +70,7 @@ if(DEXROT_BUILD_TESTS)
              expect core/include/dexrot/a.hpp '#include <nlohmann/json.hpp>'
              expect core/include/dexrot/a.hpp '  #  include "dexrot/claims/claims.hpp"'
              expect core/include/dexrot/b.hpp 'double x = 1;'
+             expect core/tests/b_test.cpp 'double x = 1;'
              expect tools/io/a.cpp '#include "dexrot/claims/claims.hpp"'
              expect tools/io/a_test.cpp '#include "verify.hpp"'
              expect tools/claims/src/a.cpp '#include "draw/svg.hpp"'
