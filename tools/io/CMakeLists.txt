@@ -6,16 +6,22 @@ target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
 
 if(DEXROT_BUILD_TESTS)
+  # What the oracle-level tests share (tests/include/dexrot/io/testing.hpp):
+  # asking the oracle, answers' errors and values, fixtures, corpus files.
+  add_library(dexrot_io_testing INTERFACE)
+  add_library(dexrot::io_testing ALIAS dexrot_io_testing)
+  target_include_directories(dexrot_io_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests/include)
+  target_link_libraries(dexrot_io_testing INTERFACE dexrot::io GTest::gtest)
   include(GoogleTest)
   add_executable(oracle_test oracle_test.cpp)
-  target_link_libraries(oracle_test PRIVATE dexrot::io GTest::gtest_main)
+  target_link_libraries(oracle_test PRIVATE dexrot::io_testing GTest::gtest_main)
   gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
   # regions, reach, decide, gait, containing_triangles through the oracle.
   add_executable(ops_blocking_test ops_blocking_test.cpp)
-  target_link_libraries(ops_blocking_test PRIVATE dexrot::io GTest::gtest_main)
+  target_link_libraries(ops_blocking_test PRIVATE dexrot::io_testing GTest::gtest_main)
   gtest_discover_tests(ops_blocking_test DISCOVERY_TIMEOUT 60)
   # frictional force_closure and critical_friction through the oracle.
   add_executable(ops_friction_test ops_friction_test.cpp)
-  target_link_libraries(ops_friction_test PRIVATE dexrot::io GTest::gtest_main)
+  target_link_libraries(ops_friction_test PRIVATE dexrot::io_testing GTest::gtest_main)
   gtest_discover_tests(ops_friction_test DISCOVERY_TIMEOUT 60)
 endif()

@@ -8,6 +8,7 @@
 // initialisation turns a list of [string, x] pairs into an object.
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,23 +26,12 @@ namespace {
 
 using nlohmann::json;
 using dexrot::Rational;
-using V = dexrot::Vec2<Rational>;
 namespace io = dexrot::io;
+using namespace dexrot::io::test;
 
 // ---------------------------------------------------------------- helpers --
 
-json ask(const json& query) { return json::parse(io::answer_line(query.dump())); }
-json ask(const std::string& text) { return json::parse(io::answer_line(text)); }
-json ask(const char* text) { return ask(std::string(text)); }
 json query(const std::string& text) { return json::parse(text); }
-
-std::string code_of(const json& answer) { return io::error_code_of(answer); }
-
-/// Expects an error answer with this code; returns its message.
-std::string expect_error(const json& answer, const std::string& code) {
-  EXPECT_EQ(code_of(answer), code) << answer.dump();
-  return answer.contains("error") ? answer["error"]["message"].get<std::string>() : std::string();
-}
 
 /// The answer to `text` with `field` set to `value`.
 json ask_with(const std::string& text, const std::string& field, const json& value) {
@@ -55,13 +45,6 @@ json ask_without(const std::string& text, const std::string& field) {
   return ask(q);
 }
 
-Rational r(const char* text) { return dexrot::parse_rational<Rational>(text); }
-/// A rational of an answer ("p/q") or of a query (also a JSON integer).
-Rational q(const json& v) {
-  if (v.is_number_integer()) return Rational(v.get<long long>());
-  return dexrot::parse_rational<Rational>(v.get<std::string>(), std::size_t(-1));  // answers may exceed the input limit
-}
-V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
 V vec(long long x, long long y) { return {Rational(x), Rational(y)}; }
 
 int sign(const Rational& x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }

@@ -5,6 +5,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/io/ops_friction.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,20 +14,11 @@ namespace {
 using nlohmann::json;
 namespace io = dexrot::io;
 
-std::string ask_line(const json& query) { return io::answer_line(query.dump()); }
-json ask(const json& query) { return json::parse(ask_line(query)); }
+using namespace dexrot::io::test;
 
-json square() { return {{0, 0}, {2, 0}, {2, 2}, {0, 2}}; }
-json edge_contact(int edge, json point) { return {{"edge", edge}, {"point", std::move(point)}}; }
-json raw_contact(json point, json push) { return {{"point", std::move(point)}, {"push", std::move(push)}}; }
 json with_mu(json contact, json mu) {
   contact["mu"] = std::move(mu);
   return contact;
-}
-
-std::string expect_error(const json& answer, const std::string& code) {
-  EXPECT_EQ(io::error_code_of(answer), code) << answer.dump();
-  return answer.contains("error") ? answer["error"]["message"].get<std::string>() : "";
 }
 
 /// The square's left finger at (0, 1/2) and right finger at (2, 3/2): Nguyen
@@ -99,7 +91,7 @@ TEST(FrictionOracle, CriticalFrictionNoneAndZero) {
 /// polynomial changes sign across it, force closure flips across it.
 TEST(FrictionOracle, AlgebraicCriticalCoefficientIsBracketed) {
   json q = {{"op", "critical_friction"},
-            {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
+            {"polygon", triangle()},
             {"contacts", {edge_contact(0, {2, 0}), edge_contact(1, {"7/2", "1/2"}), edge_contact(2, {"1/3", 1})}},
             {"width", "1/1000000"}};
   json a = ask(q);
@@ -171,23 +163,13 @@ TEST(FrictionOracle, ErrorsOfTheNewFields) {
 /// The frictionless force_closure queries of oracle_test.cpp (and more), each
 /// replayed with "mu": "0" on every contact: the same answer, byte for byte.
 TEST(FrictionOracle, FrictionlessAnswersAreByteIdenticalWithMuZero) {
-  auto grip = [](const char* ly, const char* ry, const char* bx, const char* tx) {
-    return json{{"op", "force_closure"},
-                {"polygon", square()},
-                {"contacts", {edge_contact(3, {0, ly}), edge_contact(1, {2, ry}), edge_contact(0, {bx, 0}),
-                              edge_contact(2, {tx, 2})}}};
-  };
   std::vector<json> queries = {
-      grip("1/2", "3/2", "1/2", "3/2"),
-      grip("1/2", "3/2", "3/2", "1/2"),
-      {{"op", "force_closure"},
-       {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
-       {"contacts", {edge_contact(0, {1, 0}), edge_contact(1, {3, 1}), edge_contact(2, {"1/3", 1})}}},
+      square_grip("1/2", "3/2", "1/2", "3/2"),
+      square_grip("1/2", "3/2", "3/2", "1/2"),
+      triangle_three_fingers(),
       {{"op", "force_closure"}, {"contacts", {raw_contact({0, 0}, {1, 0})}}},
       {{"op", "force_closure"}, {"contacts", json::array()}},
-      {{"op", "force_closure"},
-       {"contacts", {raw_contact({0, "1/2"}, {2, 0}), raw_contact({2, "3/2"}, {-2, 0}), raw_contact({"1/2", 0}, {0, 2}),
-                     raw_contact({"3/2", 2}, {0, -2})}}},
+      raw_square_grip(),
       {{"op", "force_closure"},
        {"contacts", {raw_contact({0, 0}, {1, 0}), raw_contact({1, 0}, {-1, 0}), raw_contact({0, 0}, {0, 1})}}},
   };

@@ -5,6 +5,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/small_rational.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,45 +31,13 @@ using dexrot::CppRational;
 using dexrot::ErrorCode;
 using dexrot::InputError;
 using dexrot::Rational;
-using V = dexrot::Vec2<Rational>;
 namespace io = dexrot::io;
-
-// ---- helpers ----
-
-json ask(const json& query) { return json::parse(io::answer_line(query.dump())); }
-json ask_text(const std::string& line) { return json::parse(io::answer_line(line)); }
-
-std::string code_of(const json& answer) { return io::error_code_of(answer); }
-std::string message_of(const json& answer) { return answer.at("error").at("message").get<std::string>(); }
-
-Rational q(const json& v) { return dexrot::parse_rational<Rational>(v.get<std::string>()); }
-V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
-Rational r(const char* text) { return dexrot::parse_rational<Rational>(text); }
-
-/// The worked example: triangle (0,0),(4,0),(1,3); P = (1/3, 1) on e_2 (the
-/// side from (1,3) to (0,0), on y = 3x); Q = (1, 0) on e_0; t = tan(theta/2) = 1/5.
-json triangle_query(const std::string& op) {
-  return {{"op", op},           {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
-          {"i", 2},             {"j", 0},
-          {"P", {"1/3", 1}},    {"Q", {1, 0}},
-          {"t", "1/5"}};
-}
+using namespace dexrot::io::test;
 
 json track_query() {
   json query = triangle_query("track");
   query["k"] = 1;
   return query;
-}
-
-json square() { return {{0, 0}, {2, 0}, {2, 2}, {0, 2}}; }
-
-json edge_contact(int edge, json point) { return {{"edge", edge}, {"point", std::move(point)}}; }
-json raw_contact(json point, json push) { return {{"point", std::move(point)}, {"push", std::move(push)}}; }
-
-/// Expects an error answer with this code; returns its message.
-std::string expect_error(const json& answer, const std::string& code) {
-  EXPECT_EQ(code_of(answer), code) << answer.dump();
-  return answer.contains("error") ? message_of(answer) : std::string();
 }
 
 // ---- motion ----
@@ -172,15 +141,6 @@ TEST(Track, CppBackendGivesTheSameAnswer) {
 
 // ---- force_closure ----
 
-/// Square [0,2]^2 with one finger per side, at the given offsets along x / y.
-json square_grip(const char* left_y, const char* right_y, const char* bottom_x, const char* top_x) {
-  return {{"op", "force_closure"},
-          {"polygon", square()},
-          {"contacts",
-           {edge_contact(3, {0, left_y}), edge_contact(1, {2, right_y}), edge_contact(0, {bottom_x, 0}),
-            edge_contact(2, {top_x, 2})}}};
-}
-
 /// The reported unresisted y is nonzero and y . w >= 0 for every reported wrench.
 void expect_unresisted_is_valid(const json& a) {
   ASSERT_TRUE(a.contains("unresisted")) << a.dump();
@@ -213,9 +173,7 @@ TEST(ForceClosure, FourFingersWithBothCouplesAlikeAreNot) {
 }
 
 TEST(ForceClosure, ThreeFingersNever) {
-  json a = ask({{"op", "force_closure"},
-                {"polygon", {{0, 0}, {4, 0}, {1, 3}}},
-                {"contacts", {edge_contact(0, {1, 0}), edge_contact(1, {3, 1}), edge_contact(2, {"1/3", 1})}}});
+  json a = ask(triangle_three_fingers());
   EXPECT_EQ(a["force_closure"], false);
   EXPECT_EQ(a["rank"], 3);
   expect_unresisted_is_valid(a);
@@ -229,10 +187,7 @@ TEST(ForceClosure, RawContacts) {
   EXPECT_EQ(none["rank"], 0);
   EXPECT_EQ(none["force_closure"], false);
   // The square grip given as raw contacts answers like the edge form.
-  json raw = ask({{"op", "force_closure"},
-                  {"contacts",
-                   {raw_contact({0, "1/2"}, {2, 0}), raw_contact({2, "3/2"}, {-2, 0}), raw_contact({"1/2", 0}, {0, 2}),
-                    raw_contact({"3/2", 2}, {0, -2})}}});
+  json raw = ask(raw_square_grip());
   EXPECT_EQ(raw["force_closure"], true);
   EXPECT_EQ(raw["wrenches"], ask(square_grip("1/2", "3/2", "1/2", "3/2"))["wrenches"]);
 }
@@ -258,7 +213,7 @@ TEST(ForceClosure, BadContacts) {
 // ---- the registry ----
 
 TEST(Registry, BuiltInOpsAreListed) {
-  json a = ask_text(R"({"op":"ops","id":7})");
+  json a = ask(R"({"op":"ops","id":7})");
   for (const char* name : {"motion", "track", "force_closure", "ops"}) {
     EXPECT_NE(std::find(a["ops"].begin(), a["ops"].end(), name), a["ops"].end()) << name;
     EXPECT_TRUE(io::has_op(name));
@@ -273,37 +228,37 @@ TEST(Registry, RegisteredOpsAnswerAndTheirErrorsAreClassified) {
   io::register_op("test_divides_by_zero", [](const json&) { return json{{"q", dexrot::to_text(Rational(Rational(1) / Rational(0)))}}; });
   io::register_op("test_not_object", [](const json&) { return json::array(); });
 
-  EXPECT_EQ(ask_text(R"({"op":"test_echo","x":[1],"id":"a"})"), json({{"op", "test_echo"}, {"x", {1}}, {"id", "a"}}));
-  EXPECT_EQ(code_of(ask_text(R"({"op":"test_no_solution"})")), "no_solution");
+  EXPECT_EQ(ask(R"({"op":"test_echo","x":[1],"id":"a"})"), json({{"op", "test_echo"}, {"x", {1}}, {"id", "a"}}));
+  EXPECT_EQ(code_of(ask(R"({"op":"test_no_solution"})")), "no_solution");
   for (const char* op : {"test_throws", "test_divides_by_zero", "test_not_object"}) {
     json a = ask({{"op", op}, {"id", 3}});
     EXPECT_TRUE(io::is_internal_error(a)) << a.dump();
     EXPECT_EQ(a["id"], 3);
     EXPECT_EQ(a["op"], op);
   }
-  EXPECT_NE(message_of(ask_text(R"({"op":"test_throws"})")).find("boom"), std::string::npos);
-  EXPECT_FALSE(io::is_internal_error(ask_text(R"({"op":"test_echo","x":1})")));
+  EXPECT_NE(message_of(ask(R"({"op":"test_throws"})")).find("boom"), std::string::npos);
+  EXPECT_FALSE(io::is_internal_error(ask(R"({"op":"test_echo","x":1})")));
   io::register_op("test_echo", [](const json&) { return json{{"replaced", true}}; });
-  EXPECT_EQ(ask_text(R"({"op":"test_echo"})")["replaced"], true);
+  EXPECT_EQ(ask(R"({"op":"test_echo"})")["replaced"], true);
 }
 
 // ---- one test per error class ----
 
 TEST(Errors, Parse) {
-  expect_error(ask_text(R"({"op": "motion",)"), "parse");           // malformed JSON
-  expect_error(ask_text(R"({"op":"ops"} {"op":"ops"})"), "parse");  // two values on one line
-  for (const char* not_object : {"[1, 2]", "42", "\"motion\"", "null"}) expect_error(ask_text(not_object), "parse");
-  expect_error(ask_text(""), "parse");
-  expect_error(ask_text(" \t "), "parse");
-  expect_error(ask_text(R"({"id":1})"), "parse");  // no op
-  expect_error(ask_text(R"({"op":5})"), "parse");
+  expect_error(ask(R"({"op": "motion",)"), "parse");           // malformed JSON
+  expect_error(ask(R"({"op":"ops"} {"op":"ops"})"), "parse");  // two values on one line
+  for (const char* not_object : {"[1, 2]", "42", "\"motion\"", "null"}) expect_error(ask(not_object), "parse");
+  expect_error(ask(""), "parse");
+  expect_error(ask(" \t "), "parse");
+  expect_error(ask(R"({"id":1})"), "parse");  // no op
+  expect_error(ask(R"({"op":5})"), "parse");
 
   json query = triangle_query("motion");
   query["t"] = 0.2;  // a float
   std::string msg = expect_error(ask(query), "parse");
   EXPECT_NE(msg.find("\"t\""), std::string::npos) << msg;
   EXPECT_NE(msg.find("\"1/3\""), std::string::npos) << msg;
-  expect_error(ask_text(R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":1e0})"), "parse");
+  expect_error(ask(R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":["1/3",1],"Q":[1,0],"t":1e0})"), "parse");
 
   query = triangle_query("motion");
   query.erase("t");
@@ -390,7 +345,7 @@ TEST(Errors, BadIndex) {
 }
 
 TEST(Errors, Unsupported) {
-  json a = ask_text(R"({"op":"frobnicate","id":{"n":1}})");
+  json a = ask(R"({"op":"frobnicate","id":{"n":1}})");
   std::string msg = expect_error(a, "unsupported");
   EXPECT_NE(msg.find("motion"), std::string::npos) << msg;  // lists what is supported
   EXPECT_EQ(a["id"], json({{"n", 1}}));
@@ -405,8 +360,8 @@ TEST(Errors, TooLarge) {
   EXPECT_EQ(code_of(ask(query)), "");
   query["polygon"] = json(10001, {0, 0});
   expect_error(ask(query), "too_large");
-  expect_error(ask_text(R"({"op":"ops","id":")" + std::string(io::max_line_bytes, 'x') + "\"}"), "too_large");
-  expect_error(ask_text(std::string(100, '[') + std::string(100, ']')), "too_large");
+  expect_error(ask(R"({"op":"ops","id":")" + std::string(io::max_line_bytes, 'x') + "\"}"), "too_large");
+  expect_error(ask(std::string(100, '[') + std::string(100, ']')), "too_large");
 }
 
 // ---- numbers ----
