@@ -94,8 +94,7 @@ add_executable(fuzz_seed_queries seed_queries.cpp)
 target_link_libraries(fuzz_seed_queries PRIVATE dexrot::claims)
 
 add_executable(float_replay_test float_replay_test.cpp)
-target_link_libraries(float_replay_test PRIVATE dexrot_fuzz_support GTest::gtest_main)
-target_compile_definitions(float_replay_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
+target_link_libraries(float_replay_test PRIVATE dexrot_fuzz_support dexrot::io_testing GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(float_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
 

@@ -8,31 +8,32 @@
 #include "float_model.hpp"
 
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 
 #include "dexrot/claims/corpus.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
 using namespace dexrot::fuzz;
+using dexrot::io::test::counterexamples_dir;
+using dexrot::io::test::read_json;
 namespace fs = std::filesystem;
 
 namespace {
 
 std::vector<fs::path> float_entries() {
-  return dexrot::claims::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples", "float.");
+  return dexrot::claims::corpus_entries(counterexamples_dir(), "float.");
 }
 
 TEST(FloatCorpus, EveryEntryStillShowsTheDisagreement) {
   std::set<std::string> kinds;
   for (const auto& path : float_entries()) {
     SCOPED_TRACE(path.string());
-    std::ifstream in(path);
-    json e = json::parse(in);
+    json e = read_json(path);
     std::string id = e.at("claim");
     auto kind = float_kind_of(id);
     ASSERT_TRUE(kind.has_value()) << "unknown float claim " << id;

@@ -7,8 +7,7 @@ target_link_libraries(dexrot_rc_main PUBLIC GTest::gtest rapidcheck dexrot::clai
 
 function(dexrot_property name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dexrot::claims dexrot::io dexrot_rc_main rapidcheck)
-  target_compile_definitions(${name} PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
+  target_link_libraries(${name} PRIVATE dexrot::claims dexrot::io_testing dexrot_rc_main rapidcheck)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

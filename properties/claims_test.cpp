@@ -7,12 +7,12 @@
 #include "props.hpp"
 
 #include "dexrot/claims/claims.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
@@ -71,11 +71,10 @@ TEST_P(ClaimTest, AsFound) {
       // A rare failure: the budget missed it, so the committed counterexample
       // (its recorded choices, replayed through the generator) must still fail.
       namespace fs = std::filesystem;
-      fs::path entry = fs::path(DEXROT_CORPUS_DIR) / "counterexamples" / claim.id / (claim.reading + ".json");
+      fs::path entry = dexrot::io::test::counterexamples_dir() / claim.id / (claim.reading + ".json");
       ASSERT_TRUE(fs::exists(entry)) << claim.label() << " held on " << tally.hypothesis
                                      << " cases and has no corpus entry to replay";
-      std::ifstream in(entry);
-      json e = json::parse(in);
+      json e = dexrot::io::test::read_json(entry);
       ReplaySource src(e.at("found_by").at("choices").get<std::vector<std::uint64_t>>());
       Outcome o = run_case(claim, src);
       EXPECT_TRUE(o.hypothesis && !o.holds) << claim.label() << " was expected to fail (see proofs/MODEL.md) but held on "

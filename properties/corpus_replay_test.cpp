@@ -3,31 +3,28 @@
 // in witness.oracle, and the claim's check, run on the input, still meets the
 // hypothesis, still fails, and reproduces the witness exactly.
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 #include "dexrot/claims/claims.hpp"
 #include "dexrot/claims/corpus.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 using namespace dexrot::claims;
+using dexrot::io::test::counterexamples_dir;
+using dexrot::io::test::read_json;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> entries() { return corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples"); }
-
-json load(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
+std::vector<fs::path> entries() { return corpus_entries(counterexamples_dir()); }
 
 TEST(CorpusReplay, EveryEntryStillShowsItsFailure) {
   std::size_t replayed = 0;
   for (const auto& path : entries()) {
-    json e = load(path);
+    json e = read_json(path);
     const Claim* claim = find_claim(e.at("claim"), e.at("reading"));
     if (!claim) continue;  // entries of other kinds (float.*) have their own replay
     SCOPED_TRACE(path.string());
@@ -53,7 +50,7 @@ TEST(CorpusReplay, EveryEntryStillShowsItsFailure) {
 TEST(CorpusReplay, EveryFailingClaimHasAnEntry) {
   std::set<std::string> have;
   for (const auto& path : entries()) {
-    json e = load(path);
+    json e = read_json(path);
     have.insert(e.at("claim").get<std::string>() + " [" + e.at("reading").get<std::string>() + "]");
   }
   for (const auto& label : failing_labels())
@@ -70,7 +67,7 @@ TEST(CorpusReplay, EveryFailingClaimHasAnEntry) {
 TEST(CorpusReplay, NondegenerateWitnessesHaveNoDegeneracyTag) {
   std::size_t nondegenerate = 0;
   for (const auto& path : entries()) {
-    json e = load(path);
+    json e = read_json(path);
     const Claim* claim = find_claim(e.at("claim"), e.at("reading"));
     if (!claim || !claim->assesses_degeneracy) continue;
     SCOPED_TRACE(path.string());

@@ -17,13 +17,13 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/io/ops_robust.hpp"
+#include "dexrot/io/testing.hpp"
 #include "dexrot/claims/corpus.hpp"
 #include "dexrot/survival.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
 
 using namespace dexrot;
@@ -35,9 +35,8 @@ namespace {
 
 std::vector<json> robust_entries() {
   std::vector<json> out;
-  for (const auto& p : claims::corpus_entries(fs::path(DEXROT_CORPUS_DIR) / "counterexamples")) {
-    std::ifstream in(p);
-    json e = json::parse(in);
+  for (const auto& p : claims::corpus_entries(io::test::counterexamples_dir())) {
+    json e = io::test::read_json(p);
     if (e.at("input").at("op") == "robust") {
       e["path"] = p.string();
       out.push_back(e);

@@ -27,14 +27,13 @@ if(DEXROT_BUILD_TESTS)
   include(GoogleTest)
   # dexrot draw: SVG pictures of queries and of every corpus entry.
   add_executable(draw_test dexrot/draw_test.cpp ${DEXROT_DRAW_SOURCES})
-  target_link_libraries(draw_test PRIVATE dexrot::io GTest::gtest_main)
-  target_compile_definitions(draw_test PRIVATE DEXROT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")
+  target_link_libraries(draw_test PRIVATE dexrot::io_testing GTest::gtest_main)
   gtest_discover_tests(draw_test DISCOVERY_TIMEOUT 60)
   # Issue 11's reproducers and the worst known query of each op with their
   # bounds (ctest -L adversarial, tools/adversarial.sh).
   if(TARGET dexrot_cli)
     add_executable(adversarial_test dexrot/adversarial_test.cpp)
-    target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io GTest::gtest_main)
+    target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io_testing GTest::gtest_main)
     gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
   endif()
   # The main job end to end on a small budget: every reading gets a verdict

@@ -14,6 +14,7 @@
 #include "dexrot/field.hpp"
 #include "dexrot/io/budget.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include "draw.hpp"
 
@@ -34,6 +35,7 @@ using nlohmann::json;
 using Int = boost::multiprecision::mpz_int;
 using Q = boost::multiprecision::mpq_rational;
 namespace io = dexrot::io;
+using namespace dexrot::io::test;
 
 struct Timed {
   std::string line;  ///< the answer line
@@ -49,9 +51,6 @@ Timed ask_timed(const std::string& query_line) {
   t.answer = json::parse(t.line);
   return t;
 }
-
-std::string code(const json& a) { return io::error_code_of(a); }
-std::string message(const json& a) { return a.contains("error") ? a["error"].value("message", "") : ""; }
 
 std::string text(const Q& x) {
   using boost::multiprecision::denominator;
@@ -123,18 +122,18 @@ json expect_bounded(const json& query, double seconds, std::size_t max_bytes, co
   Timed t = ask_timed(query.dump());
   EXPECT_LE(t.seconds, seconds) << what << ": " << t.line.substr(0, 300);
   EXPECT_LE(t.line.size(), max_bytes) << what;
-  EXPECT_NE(code(t.answer), "internal") << what << ": " << t.line.substr(0, 300);
+  EXPECT_NE(code_of(t.answer), "internal") << what << ": " << t.line.substr(0, 300);
   std::cout << "[ adversarial ] " << what << ": estimate " << io::work_estimate(query.value("op", ""), query)
             << " units, " << t.line.size() << " bytes in " << t.seconds << " s"
-            << (code(t.answer).empty() ? "" : " (" + code(t.answer) + ")") << "\n";
+            << (code_of(t.answer).empty() ? "" : " (" + code_of(t.answer) + ")") << "\n";
   return t.answer;
 }
 
 /// Expects a quick too_large from the work budget.
 void expect_budget_refusal(const json& query, const char* what) {
   json a = expect_bounded(query, 1.0, 4096, what);
-  EXPECT_EQ(code(a), "too_large") << what << ": " << a.dump().substr(0, 300);
-  EXPECT_NE(message(a).find("work budget"), std::string::npos) << message(a);
+  EXPECT_EQ(code_of(a), "too_large") << what << ": " << a.dump().substr(0, 300);
+  EXPECT_NE(message_of(a).find("work budget"), std::string::npos) << message_of(a);
 }
 
 // ---- item 1: a '\r' just past the 1 MiB cap ----
@@ -149,9 +148,9 @@ TEST(Adversarial, Item1CarriageReturnPastTheCapIsTooLarge) {
   std::istringstream lines(out.str());
   for (std::string l; std::getline(lines, l);) answers.push_back(json::parse(l));
   ASSERT_EQ(answers.size(), 4u);
-  EXPECT_EQ(code(answers[0]), "") << answers[0].dump();     // exactly 1 MiB + "\r\n": answered
-  EXPECT_EQ(code(answers[1]), "too_large");                 // byte 1,048,577 is '\r' (then "x"): over
-  EXPECT_EQ(code(answers[2]), "too_large");                 // 1 MiB + 1 byte, then "\r\n": over
+  EXPECT_EQ(code_of(answers[0]), "") << answers[0].dump();     // exactly 1 MiB + "\r\n": answered
+  EXPECT_EQ(code_of(answers[1]), "too_large");                 // byte 1,048,577 is '\r' (then "x"): over
+  EXPECT_EQ(code_of(answers[2]), "too_large");                 // 1 MiB + 1 byte, then "\r\n": over
   EXPECT_EQ(answers[3]["id"], 2);                           // the stream goes on
 }
 
@@ -203,7 +202,7 @@ TEST(Adversarial, Item9GaitScaledBy10To500) {
   json q = big_gait(500, 1024);
   EXPECT_LT(q.dump().size(), 4000u);
   json a = expect_bounded(q, 5.0, 8u << 20, "gait 13-14-15 x 10^500, 1024 steps");
-  ASSERT_EQ(code(a), "") << a.dump().substr(0, 300);
+  ASSERT_EQ(code_of(a), "") << a.dump().substr(0, 300);
   EXPECT_EQ(a["steps"].size(), 1024u);
   EXPECT_EQ(a["total"], ask_timed(big_gait(0, 1024).dump()).answer["total"]);  // the scale does not matter
   EXPECT_LT(a["total"].dump().size(), 2000u);
@@ -231,19 +230,19 @@ TEST(Adversarial, Item9Decide24GonOf511Characters) {
 TEST(Adversarial, WorstDecideWithinTheBudget) {
   json a = expect_bounded({{"op", "decide"}, {"polygon", big_polygon(24, 150)}}, 6.0, 1u << 20,
                           "decide 24-gon, 150 chars");
-  EXPECT_EQ(code(a), "") << a.dump().substr(0, 300);
+  EXPECT_EQ(code_of(a), "") << a.dump().substr(0, 300);
 }
 
 TEST(Adversarial, WorstContainingTrianglesWithinTheBudget) {
   json a = expect_bounded({{"op", "containing_triangles"}, {"polygon", big_polygon(32, 70)}}, 6.0, 8u << 20,
                           "containing_triangles 32-gon, 70 chars");
-  EXPECT_EQ(code(a), "") << a.dump().substr(0, 300);
+  EXPECT_EQ(code_of(a), "") << a.dump().substr(0, 300);
 }
 
 TEST(Adversarial, WorstRobustWithinTheBudget) {
   json a = expect_bounded({{"op", "robust"}, {"polygon", big_polygon(24, 100)}}, 6.0, 4u << 20,
                           "robust 24-gon, 100 chars");
-  EXPECT_EQ(code(a), "") << a.dump().substr(0, 300);
+  EXPECT_EQ(code_of(a), "") << a.dump().substr(0, 300);
   // max_rounds 4096 counts 16 times the rounds (they are not always cut short by a fixpoint)
   expect_budget_refusal({{"op", "robust"}, {"polygon", big_polygon(24, 100)}, {"max_rounds", 4096}},
                         "robust 24-gon, 100 chars, 4096 rounds");
@@ -263,7 +262,7 @@ TEST(Adversarial, RobustManyRoundsWithinTheBudget) {
 
 TEST(Adversarial, WorstGaitWithinTheBudget) {
   json a = expect_bounded(big_gait(0, 1024), 10.0, 4u << 20, "gait 13-14-15, 1024 steps");
-  EXPECT_EQ(code(a), "") << a.dump().substr(0, 300);
+  EXPECT_EQ(code_of(a), "") << a.dump().substr(0, 300);
   EXPECT_EQ(a["steps"].size(), 1024u);
 }
 
@@ -292,15 +291,15 @@ TEST(Budget, FieldIsReadAndChecked) {
   const std::uint64_t need = io::work_estimate("decide", q);
   EXPECT_GT(need, io::default_budget);
   json refused = ask_timed(q.dump()).answer;
-  EXPECT_EQ(code(refused), "too_large");
-  EXPECT_NE(message(refused).find("over the budget of " + std::to_string(io::default_budget) + " (the default"),
+  EXPECT_EQ(code_of(refused), "too_large");
+  EXPECT_NE(message_of(refused).find("over the budget of " + std::to_string(io::default_budget) + " (the default"),
             std::string::npos)
-      << message(refused);
+      << message_of(refused);
   q["budget"] = need - 1;
-  EXPECT_NE(message(ask_timed(q.dump()).answer).find("(field \"budget\")"), std::string::npos);
+  EXPECT_NE(message_of(ask_timed(q.dump()).answer).find("(field \"budget\")"), std::string::npos);
   for (const json& bad : {json(0), json(-5), json("1000"), json(1.5), json(io::max_budget + 1)}) {
     q["budget"] = bad;
-    EXPECT_EQ(code(ask_timed(q.dump()).answer), "parse") << bad.dump();
+    EXPECT_EQ(code_of(ask_timed(q.dump()).answer), "parse") << bad.dump();
   }
   // The estimate reads sizes only: the same for both backends, before any parsing.
   json cpp = q;

@@ -5,6 +5,7 @@
 
 #include "dexrot/field.hpp"
 #include "dexrot/io/oracle.hpp"
+#include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@ namespace {
 using nlohmann::json;
 using dexrot::tool::draw_svg;
 using dexrot::tool::draw_svg_text;
+using namespace dexrot::io::test;
 
 /// Tags balance (a minimal XML check: every element closed in order, no stray '<' or '&').
 ::testing::AssertionResult well_formed(const std::string& svg) {
@@ -65,10 +67,8 @@ bool has(const std::string& svg, const std::string& text) { return svg.find(text
 
 void expect_oracle_error(const json& q, const std::string& code);
 
-const json triangle = json::parse(R"([[0,0],[4,0],[1,3]])");
-
 TEST(Draw, MotionShowsGripCentreCircleAndExactValues) {
-  json q = {{"op", "motion"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}};
+  json q = triangle_query("motion");
   std::string svg = draw_svg(q);
   EXPECT_TRUE(well_formed(svg));
   EXPECT_TRUE(has(svg, "G = (292/507, 172/169)")) << "the README's example G";
@@ -81,7 +81,7 @@ TEST(Draw, MotionShowsGripCentreCircleAndExactValues) {
 }
 
 TEST(Draw, TrackShowsTrackingFingerAndD) {
-  json q = {{"op", "track"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"k", 1},
+  json q = {{"op", "track"}, {"polygon", triangle()}, {"i", 2}, {"j", 0}, {"k", 1},
             {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}, {"id", 7}};
   std::string svg = draw_svg(q);
   EXPECT_TRUE(well_formed(svg));
@@ -206,7 +206,7 @@ TEST(Draw, RobustRectangleShowsTheLongestChain) {
 
 TEST(Draw, RobustIrrationalTriangle) {
   // Edge lengths 4, 3 sqrt(2), sqrt(10): the survival sets' ends leave Q.
-  json q = {{"op", "robust"}, {"polygon", triangle}};
+  json q = {{"op", "robust"}, {"polygon", triangle()}};
   std::string svg;
   ASSERT_NO_THROW(svg = draw_svg(q));
   EXPECT_TRUE(well_formed(svg));
@@ -247,7 +247,7 @@ TEST(Draw, RobustRoundLimitAndBadInput) {
 }
 
 TEST(Draw, ForceClosureDrawsContacts) {
-  json q = {{"op", "force_closure"}, {"polygon", triangle},
+  json q = {{"op", "force_closure"}, {"polygon", triangle()},
             {"contacts", {{{"edge", 0}, {"point", {2, 0}}}, {{"edge", 1}, {"point", {"5/2", "3/2"}}},
                           {{"edge", 2}, {"point", {"1/2", "3/2"}}}}}};
   std::string svg = draw_svg(q);
@@ -258,7 +258,7 @@ TEST(Draw, ForceClosureDrawsContacts) {
 
 // With friction the contacts' cones are drawn and the verdict is the frictional one.
 TEST(Draw, ForceClosureDrawsFrictionCones) {
-  json q = {{"op", "force_closure"}, {"polygon", {{0, 0}, {2, 0}, {2, 2}, {0, 2}}},
+  json q = {{"op", "force_closure"}, {"polygon", square()},
             {"contacts", {{{"edge", 3}, {"point", {0, "1/2"}}, {"mu", "1"}}, {{"edge", 1}, {"point", {2, "3/2"}}, {"mu", "1"}}}}};
   std::string svg = draw_svg(q);
   EXPECT_TRUE(well_formed(svg));
@@ -272,7 +272,7 @@ TEST(Draw, ForceClosureDrawsFrictionCones) {
 TEST(Draw, EveryCorpusEntry) {
   namespace fs = std::filesystem;
   std::size_t files = 0;
-  for (const auto& f : fs::recursive_directory_iterator(fs::path(DEXROT_CORPUS_DIR) / "counterexamples")) {
+  for (const auto& f : fs::recursive_directory_iterator(counterexamples_dir())) {
     if (!f.is_regular_file() || f.path().extension() != ".json") continue;
     ++files;
     SCOPED_TRACE(f.path().string());
@@ -321,7 +321,7 @@ void expect_oracle_error(const json& q, const std::string& code) {
 }
 
 TEST(Draw, BadInputGetsTheOraclesError) {
-  json base = {{"op", "motion"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"t", "1/5"}};
+  json base = triangle_query("motion");
   json q = base;
   q["polygon"] = {{0, 0}, {1, 3}, {4, 0}};
   expect_oracle_error(q, "not_ccw");
@@ -344,10 +344,10 @@ TEST(Draw, BadInputGetsTheOraclesError) {
   q["op"] = "frobnicate";
   expect_oracle_error(q, "unsupported");
   expect_oracle_error(json::array({1, 2}), "parse");
-  json r = {{"op", "reach"}, {"polygon", triangle}, {"i", 2}, {"j", 0}, {"k", 1},
+  json r = {{"op", "reach"}, {"polygon", triangle()}, {"i", 2}, {"j", 0}, {"k", 1},
             {"P", {"1/3", 1}}, {"Q", {1, 0}}, {"sense", "sideways"}};
   expect_oracle_error(r, "parse");
-  json g = {{"op", "gait"}, {"polygon", triangle}, {"edges", {0, 1}}, {"P", {2, 0}}, {"Q", {"5/2", "3/2"}},
+  json g = {{"op", "gait"}, {"polygon", triangle()}, {"edges", {0, 1}}, {"P", {2, 0}}, {"Q", {"5/2", "3/2"}},
             {"angle", {{"t", "1"}}}};
   expect_oracle_error(g, "parse");
   // A corpus entry whose input is bad: the input's error.
@@ -400,7 +400,7 @@ TEST(Draw, DeepNestingIsTooLarge) {
 
 TEST(Draw, StatementIsEscaped) {
   json entry = {{"claim", "L3.blocking"}, {"reading", "r"}, {"statement", "|PQ| < h_B & more"},
-                {"input", {{"op", "decide"}, {"polygon", triangle}}}};
+                {"input", {{"op", "decide"}, {"polygon", triangle()}}}};
   std::string svg = draw_svg(entry);
   EXPECT_TRUE(well_formed(svg));
   EXPECT_TRUE(has(svg, "|PQ| &lt; h_B &amp; more"));

@@ -102,6 +102,11 @@ inline json triangle_three_fingers() {
 
 // ---- files ----
 
+/// corpus/counterexamples (SPEC 5; DEXROT_CORPUS_DIR is set by the target).
+inline std::filesystem::path counterexamples_dir() {
+  return std::filesystem::path(DEXROT_CORPUS_DIR) / "counterexamples";
+}
+
 /// The JSON value in the file `path` (a corpus entry).
 inline json read_json(const std::filesystem::path& path) {
   std::ifstream in(path);
