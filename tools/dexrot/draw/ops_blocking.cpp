@@ -166,8 +166,7 @@ Picture draw_regions(const json& q) {
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
   long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
   auto r = blocking_regions(poly, i, j, k);
-  add_reference_polygon(panel, poly);
-  pic.legend.push_back({"area:ref", legend_ref});
+  add_reference(pic, panel, poly);
   auto& val = pic.values;
   val.push_back("polygon = " + polygon_text(poly) + "   i = " + std::to_string(i) + ", j = " +
                 std::to_string(j) + ", k = " + std::to_string(k));
@@ -219,8 +218,7 @@ Picture draw_decide(const json& q) {
   Panel panel;
   ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
   const Decision<Q> d = decide(RegionGraph<Q>(poly));
-  add_reference_polygon(panel, poly);
-  pic.legend.push_back({"area:ref", legend_ref});
+  add_reference(pic, panel, poly);
   auto& val = pic.values;
   val.push_back("polygon = " + polygon_text(poly) + "   n = " + std::to_string(poly.size()));
   val.push_back(std::string("robust: ") + (d.robust ? "true (Lemma 5's link graph has a cycle)"

@@ -27,10 +27,7 @@ Picture draw_force_closure(const json& q) {
   auto contacts = io::contacts_field<Q>(q, poly);
   std::vector<Q> mu;
   for (const auto& c : q["contacts"]) mu.push_back(c.contains("mu") ? io::rational_from_json<Q>(c["mu"], "mu") : Q(0));
-  if (poly) {
-    add_reference_polygon(panel, *poly);
-    pic.legend.push_back({"area:ref", legend_ref});
-  }
+  if (poly) add_reference(pic, panel, *poly);
   std::vector<Wrench<Q>> wrenches;
   bool cones = false;
   for (std::size_t a = 0; a < contacts.size(); ++a) {

@@ -26,8 +26,7 @@ Picture draw_motion(const json& q, bool track) {
   Q t = io::rational_field<Q>(q, "t");
   Pose<Q> pose = grip.pose_at(t);
   const bool moves = sign_of(t) != 0;
-  add_reference_polygon(panel, poly);
-  pic.legend.push_back({"area:ref", legend_ref});
+  add_reference(pic, panel, poly);
   if (moves) {
     add_polygon(panel, moved(poly, pose), "moved");
     pic.legend.push_back({"line:moved", "the polygon at pose t (Lemma 1's motion)"});

@@ -100,8 +100,7 @@ Picture draw_robust(const json& q, const json& answer) {
   pic.legend_w = Q(480);  // the exact texts of W are long
   pic.legend_chars = 62;
   Panel panel;
-  add_reference_polygon(panel, poly);
-  pic.legend.push_back({"area:ref", legend_ref});
+  add_reference(pic, panel, poly);
 
   // Lanes: the nodes with a non-empty last W, side by side inward from their
   // middle edge (lane 0 on the edge itself), in node order on each edge.

@@ -9,54 +9,50 @@ namespace dexrot::tool::drawing {
 
 void fit(Panel& p, const V& x) { p.fit.push_back(x); }
 
-void add_polygon(Panel& p, const std::vector<V>& pts, const std::string& cls, bool fit_it) {
+namespace {
+
+/// Adds a primitive of `kind` and class `cls` through `pts` (scene.hpp's
+/// Prim); the caller sets the kind's other fields on the returned one.
+Prim& add_prim(Panel& p, Kind kind, const std::string& cls, std::vector<V> pts) {
   Prim q;
-  q.kind = Kind::polygon;
+  q.kind = kind;
   q.cls = cls;
-  q.pts = pts;
-  p.prims.push_back(q);
-  for (const auto& x : pts) (fit_it ? p.fit : p.soft).push_back(x);
+  q.pts = std::move(pts);
+  p.prims.push_back(std::move(q));
+  return p.prims.back();
+}
+
+/// The points the view must show (fit_it) or shows when near (soft).
+std::vector<V>& view_points(Panel& p, bool fit_it) { return fit_it ? p.fit : p.soft; }
+
+}  // namespace
+
+void add_polygon(Panel& p, const std::vector<V>& pts, const std::string& cls, bool fit_it) {
+  add_prim(p, Kind::polygon, cls, pts);
+  for (const auto& x : pts) view_points(p, fit_it).push_back(x);
 }
 
 void add_segment(Panel& p, const V& a, const V& b, const std::string& cls, bool fit_it) {
-  Prim q;
-  q.kind = Kind::segment;
-  q.cls = cls;
-  q.pts = {a, b};
-  p.prims.push_back(q);
-  (fit_it ? p.fit : p.soft).push_back(a);
-  (fit_it ? p.fit : p.soft).push_back(b);
+  add_prim(p, Kind::segment, cls, {a, b});
+  view_points(p, fit_it).push_back(a);
+  view_points(p, fit_it).push_back(b);
 }
 
 void add_line(Panel& p, const V& point, const V& dir, const std::string& cls) {
   if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
-  Prim q;
-  q.kind = Kind::line;
-  q.cls = cls;
-  q.pts = {point, dir};
-  p.prims.push_back(q);
+  add_prim(p, Kind::line, cls, {point, dir});
 }
 
 void add_circle(Panel& p, const V& centre, const Q& r2, const std::string& cls) {
   if (sign_of(r2) <= 0) return;
-  Prim q;
-  q.kind = Kind::circle;
-  q.cls = cls;
-  q.pts = {centre};
-  q.r2 = r2;
-  p.prims.push_back(q);
+  add_prim(p, Kind::circle, cls, {centre}).r2 = r2;
   Q r = approx_sqrt(r2) + Q(1, 1000000);  // an upper bound, for the view only
   for (const V& d : {V(r, Q(0)), V(-r, Q(0)), V(Q(0), r), V(Q(0), -r)}) p.soft.push_back(centre + d);
 }
 
 void add_dot(Panel& p, const V& x, const std::string& label, const std::string& cls, bool fit_it) {
-  Prim q;
-  q.kind = Kind::dot;
-  q.cls = cls;
-  q.pts = {x};
-  q.text = label;
-  p.prims.push_back(q);
-  (fit_it ? p.fit : p.soft).push_back(x);
+  add_prim(p, Kind::dot, cls, {x}).text = label;
+  view_points(p, fit_it).push_back(x);
 }
 
 void add_hollow(Panel& p, const V& x, const std::string& label, const std::string& cls) {
@@ -66,37 +62,24 @@ void add_hollow(Panel& p, const V& x, const std::string& label, const std::strin
 
 void add_label(Panel& p, const V& x, const std::string& text, const std::string& cls, const Q& dx, const Q& dy,
                const std::string& anchor) {
-  Prim q;
-  q.kind = Kind::label;
-  q.cls = cls;
-  q.pts = {x};
+  Prim& q = add_prim(p, Kind::label, cls, {x});
   q.text = text;
   q.dx = dx;
   q.dy = dy;
   q.anchor = anchor;
-  p.prims.push_back(q);
 }
 
 /// An arrow of `length` pixels from x along the world direction dir.
 void add_arrow(Panel& p, const V& x, const V& dir, const std::string& cls, const Q& length) {
   if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
-  Prim q;
-  q.kind = Kind::arrow;
-  q.cls = cls;
-  q.pts = {x, dir};
-  q.length = length;
-  p.prims.push_back(q);
+  add_prim(p, Kind::arrow, cls, {x, dir}).length = length;
 }
 
 /// A round arrow about x showing a sense of rotation.
 void add_sense_arc(Panel& p, const V& x, bool ccw, const std::string& label) {
-  Prim q;
-  q.kind = Kind::arc;
-  q.cls = "sense";
-  q.pts = {x};
+  Prim& q = add_prim(p, Kind::arc, "sense", {x});
   q.ccw = ccw;
   q.text = label;
-  p.prims.push_back(q);
 }
 
 V vertex_average(const std::vector<V>& pts) {
@@ -118,6 +101,11 @@ void add_reference_polygon(Panel& p, const ConvexPolygon<Q>& poly, const std::st
     V n = unit_approx(poly.outward_normal(a)) * Q(13);
     add_label(p, mid, "e" + std::to_string(a), "elabel", n.x, Q(-n.y), "middle");
   }
+}
+
+void add_reference(Picture& pic, Panel& p, const ConvexPolygon<Q>& poly) {
+  add_reference_polygon(p, poly);
+  pic.legend.push_back({"area:ref", legend_ref});
 }
 
 std::vector<V> moved(const ConvexPolygon<Q>& poly, const Pose<Q>& pose) {

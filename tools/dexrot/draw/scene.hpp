@@ -80,6 +80,8 @@ V vertex_average(const std::vector<V>& pts);
 /// The polygon outline at the reference pose with vertex indices v0.. and edge labels e0...
 void add_reference_polygon(Panel& p, const ConvexPolygon<Q>& poly, const std::string& cls = "ref",
                            bool labels = true);
+/// add_reference_polygon with its legend line (legend_ref).
+void add_reference(Picture& pic, Panel& p, const ConvexPolygon<Q>& poly);
 /// The polygon's vertices moved by a pose (plane frame).
 std::vector<V> moved(const ConvexPolygon<Q>& poly, const Pose<Q>& pose);
 
