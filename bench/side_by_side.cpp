@@ -55,6 +55,15 @@ Grip<FT> make_grip() {
   return Grip<FT>(tri, 2, 0, Point2<FT>(frac<FT>(1, 2), frac<FT>(3, 2)), Point2<FT>(FT(1), FT(0)));
 }
 
+/// motion's out fields at the pose (G, X, sP, sQ), kept from the optimizer.
+template <class FT>
+void motion_fields(const Grip<FT>& grip, const Pose<FT>& pose) {
+  benchmark::DoNotOptimize(grip.grip_centre(pose));
+  benchmark::DoNotOptimize(grip.corner(pose));
+  benchmark::DoNotOptimize(grip.s_P(pose));
+  benchmark::DoNotOptimize(grip.s_Q(pose));
+}
+
 template <class FT>
 void BM_motion(benchmark::State& state) {
   auto t = rotations<FT>();
@@ -62,10 +71,7 @@ void BM_motion(benchmark::State& state) {
   for (auto _ : state) {
     Grip<FT> grip = make_grip<FT>();
     Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
-    benchmark::DoNotOptimize(grip.grip_centre(pose));
-    benchmark::DoNotOptimize(grip.corner(pose));
-    benchmark::DoNotOptimize(grip.s_P(pose));
-    benchmark::DoNotOptimize(grip.s_Q(pose));
+    motion_fields(grip, pose);
   }
 }
 
@@ -77,10 +83,7 @@ void BM_track(benchmark::State& state) {
     Grip<FT> grip = make_grip<FT>();
     check_tracking_edge(grip, 1);
     Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
-    benchmark::DoNotOptimize(grip.grip_centre(pose));
-    benchmark::DoNotOptimize(grip.corner(pose));
-    benchmark::DoNotOptimize(grip.s_P(pose));
-    benchmark::DoNotOptimize(grip.s_Q(pose));
+    motion_fields(grip, pose);
     benchmark::DoNotOptimize(tracking_state(grip, 1, pose));
   }
 }

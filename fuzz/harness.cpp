@@ -98,24 +98,22 @@ bool is_rational(const json& v) {
     return s.size() > max_rational_chars;
   }
 }
-bool is_point(const json& v) { return v.is_array() && v.size() == 2 && is_rational(v[0]) && is_rational(v[1]); }
-bool is_rationals(const json& v, std::size_t n) {
-  if (!v.is_array() || v.size() != n) return false;
+/// An array whose every element passes `ok`.
+template <class Ok>
+bool is_array_of(const json& v, Ok ok) {
+  if (!v.is_array()) return false;
   for (const auto& x : v)
-    if (!is_rational(x)) return false;
+    if (!ok(x)) return false;
   return true;
 }
+bool is_rationals(const json& v, std::size_t n) { return v.is_array() && v.size() == n && is_array_of(v, is_rational); }
+bool is_point(const json& v) { return is_rationals(v, 2); }
 bool is_point_pair(const json& v) { return v.is_array() && v.size() == 2 && is_point(v[0]) && is_point(v[1]); }
 bool is_count(const json& v) { return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0); }
 bool is_angle(const json& v) {
   return v.is_object() && v.contains("z") && is_point(v["z"]) && v.contains("turns") && v["turns"].is_number_integer();
 }
-bool is_triple(const json& v) {
-  if (!v.is_array() || v.size() != 3) return false;
-  for (const auto& x : v)
-    if (!is_count(x)) return false;
-  return true;
-}
+bool is_triple(const json& v) { return v.is_array() && v.size() == 3 && is_array_of(v, is_count); }
 bool is_surd(const json& v) {
   if (v.is_string()) return v == "inf" || v == "-inf";
   return v.is_object() && v.contains("a") && v.contains("b") && v.contains("r") && is_rational(v["a"]) &&
@@ -124,6 +122,12 @@ bool is_surd(const json& v) {
 bool is_event_name(const json& v) {
   return v == "blocked_j" || v == "blocked_i" || v == "leaves" || v == "tie";
 }
+
+/// What a field must be: its test and the words of a finding.
+struct FieldKind {
+  bool (*ok)(const json&);
+  const char* what;
+};
 
 struct Checker {
   const json& a;
@@ -136,6 +140,8 @@ struct Checker {
   void opt(const char* field, bool (*ok)(const json&), const char* what) {
     if (a.contains(field)) need(field, ok, what);
   }
+  void need(const char* field, const FieldKind& kind) { need(field, kind.ok, kind.what); }
+  void opt(const char* field, const FieldKind& kind) { opt(field, kind.ok, kind.what); }
   void expect(bool ok, const std::string& what) {
     if (problem.empty() && !ok) problem = what;
   }
@@ -149,33 +155,22 @@ bool is_point_field(const json& v) { return is_point(v); }
 bool is_sense_or_null(const json& v) { return v.is_null() || v == "ccw" || v == "cw"; }
 bool is_contact(const json& v) { return v == "P" || v == "Q" || v == "R"; }
 bool is_end(const json& v) { return v == 0 || v == 1; }
-bool is_strings(const json& v) {
-  if (!v.is_array()) return false;
-  for (const auto& x : v)
-    if (!x.is_string()) return false;
-  return true;
-}
-bool is_wrenches(const json& v) {
-  if (!v.is_array()) return false;
-  for (const auto& w : v)
-    if (!is_rationals(w, 3)) return false;
-  return true;
-}
+bool is_strings(const json& v) { return is_array_of(v, [](const json& x) { return x.is_string(); }); }
 bool is_wrench(const json& v) { return is_rationals(v, 3); }
-bool is_triples(const json& v) {
-  if (!v.is_array()) return false;
-  for (const auto& t : v)
-    if (!is_triple(t)) return false;
-  return true;
-}
+bool is_wrenches(const json& v) { return is_array_of(v, is_wrench); }
+bool is_triples(const json& v) { return is_array_of(v, is_triple); }
+
+/// The field kinds most answers use: a test and the words a finding names it by.
+const FieldKind a_boolean{is_bool, "a boolean"}, a_count{is_count, "a count"}, a_rational{is_rational_field, "a rational"},
+    a_point{is_point_field, "a point"}, two_rationals{is_rational_pair, "two rationals"}, an_array{is_array, "an array"};
 
 void motion_fields(Checker& c) {
-  c.need("u", is_point_field, "a point");
+  c.need("u", a_point);
   c.need("R", is_rational_pair, "[cos, sin]");
-  c.need("G", is_point_field, "a point");
-  c.need("X", is_point_field, "a point");
-  c.need("sP", is_rational_field, "a rational");
-  c.need("sQ", is_rational_field, "a rational");
+  c.need("G", a_point);
+  c.need("X", a_point);
+  c.need("sP", a_rational);
+  c.need("sQ", a_rational);
 }
 
 }  // namespace
@@ -199,13 +194,13 @@ std::string answer_problem(const json& a) {
     motion_fields(c);
   } else if (op == "track") {
     motion_fields(c);
-    c.need("M", is_point_field, "a point");
-    c.need("sM", is_rational_field, "a rational");
-    c.need("D", is_point_field, "a point");
-    c.need("h2", is_rational_field, "a rational");
+    c.need("M", a_point);
+    c.need("sM", a_rational);
+    c.need("D", a_point);
+    c.need("h2", a_rational);
   } else if (op == "force_closure") {
-    c.need("force_closure", is_bool, "a boolean");
-    c.need("rank", is_count, "a count");
+    c.need("force_closure", a_boolean);
+    c.need("rank", a_count);
     c.need("wrenches", is_wrenches, "a list of wrenches");
     c.opt("unresisted", is_wrench, "a wrench");
     if (c.problem.empty()) {
@@ -213,41 +208,38 @@ std::string answer_problem(const json& a) {
       c.expect(a.contains("unresisted") == !a["force_closure"].get<bool>(), "unresisted iff not force closure");
     }
     c.opt("cone_wrenches", [](const json& v) {
-      if (!v.is_array()) return false;
-      for (const auto& w : v)
-        if (!is_wrenches(w) || w.empty() || w.size() > 2) return false;
-      return true;
+      return is_array_of(v, [](const json& w) { return is_wrenches(w) && !w.empty() && w.size() <= 2; });
     }, "a list of 1 or 2 wrenches per contact");
   } else if (op == "critical_friction") {
     c.need("kind", [](const json& v) { return v == "none" || v == "rational" || v == "algebraic"; }, "none/rational/algebraic");
-    c.need("candidates", is_count, "a count");
-    c.need("upper", is_rational_field, "a rational");
+    c.need("candidates", a_count);
+    c.need("upper", a_rational);
     if (c.problem.empty() && a["kind"] != "none") {
-      c.need("force_closure_at_mu_star", is_bool, "a boolean");
-      if (a["kind"] == "rational") c.need("mu_star", is_rational_field, "a rational");
+      c.need("force_closure_at_mu_star", a_boolean);
+      if (a["kind"] == "rational") c.need("mu_star", a_rational);
       else {
         c.need("polynomial", [](const json& v) { return v.is_array() && v.size() >= 2 && v.size() <= 4 && is_rationals(v, v.size()); },
                "2 to 4 integer coefficients");
-        c.need("interval", is_rational_pair, "two rationals");
+        c.need("interval", two_rationals);
       }
     }
   } else if (op == "regions") {
-    c.need("exists", is_bool, "a boolean");
+    c.need("exists", a_boolean);
     if (c.problem.empty() && a["exists"].get<bool>()) {
       c.need("r1", is_point_pair, "two points");
       c.need("r2", is_point_pair, "two points");
       c.need("r3", is_point_pair, "two points");
-      c.need("r2_params", is_rational_pair, "two rationals");
-      c.need("delta12", is_rational_pair, "two rationals");
-      c.need("delta23", is_rational_pair, "two rationals");
+      c.need("r2_params", two_rationals);
+      c.need("delta12", two_rationals);
+      c.need("delta23", two_rationals);
     }
   } else if (op == "reach") {
     c.need("event", is_event_name, "an event name");
     c.need("t", is_surd, "a surd or +-inf");
-    c.need("at_start", is_bool, "a boolean");
-    c.need("start_blocked_j", is_bool, "a boolean");
-    c.need("start_blocked_i", is_bool, "a boolean");
-    c.need("events", is_array, "an array");
+    c.need("at_start", a_boolean);
+    c.need("start_blocked_j", a_boolean);
+    c.need("start_blocked_i", a_boolean);
+    c.need("events", an_array);
     c.need("towards_Q", is_sense_or_null, "a sense or null");
     c.need("towards_P", is_sense_or_null, "a sense or null");
     c.opt("rotation", is_point_field, "a direction");
@@ -261,36 +253,36 @@ std::string answer_problem(const json& a) {
     if (c.problem.empty()) c.expect(!a["events"].empty(), "no events listed");
     if (c.problem.empty()) c.expect((a["event"] == "tie") == (a["events"].size() > 1), "tie iff several events");
   } else if (op == "decide") {
-    c.need("robust", is_bool, "a boolean");
+    c.need("robust", a_boolean);
     c.need("cycle", is_triples, "a list of edge triples");
-    c.need("triples", is_count, "a count");
-    c.need("n", is_count, "a count");
-    c.need("max_iterations", is_count, "a count");
+    c.need("triples", a_count);
+    c.need("n", a_count);
+    c.need("max_iterations", a_count);
     if (c.problem.empty()) c.expect(a["robust"].get<bool>() == !a["cycle"].empty(), "robust iff a cycle is given");
   } else if (op == "gait") {
     c.need("sense", is_sense_or_null, "a sense");
-    c.need("reached", is_bool, "a boolean");
+    c.need("reached", a_boolean);
     c.need("total", is_angle, "an angle");
-    c.need("steps", is_array, "an array");
+    c.need("steps", an_array);
     if (c.problem.empty())
       c.expect(a["reached"].get<bool>() || (a.contains("reason") && a.contains("stop") && a["stop"].is_string()),
                "not reached, and no stop code and reason");
   } else if (op == "containing_triangles") {
-    c.need("triangles", is_array, "an array");
-    c.need("count", is_count, "a count");
-    c.need("minimal_count", is_count, "a count");
-    c.need("parallelogram", is_bool, "a boolean");
-    c.need("rectangle", is_bool, "a boolean");
+    c.need("triangles", an_array);
+    c.need("count", a_count);
+    c.need("minimal_count", a_count);
+    c.need("parallelogram", a_boolean);
+    c.need("rectangle", a_boolean);
     if (c.problem.empty()) c.expect(a["count"] == a["triangles"].size(), "count differs from the triangles listed");
   } else if (op == "robust") {
     c.need("verdict", [](const json& v) { return v == "robust" || v == "zero_length" || v == "not_robust" || v == "undecided"; },
            "a verdict");
-    c.need("rounds", is_count, "a count");
-    c.need("fixpoint", is_bool, "a boolean");
-    c.need("printed_hypothesis", is_bool, "a boolean");
-    c.need("survivors", is_array, "an array");
+    c.need("rounds", a_count);
+    c.need("fixpoint", a_boolean);
+    c.need("printed_hypothesis", a_boolean);
+    c.need("survivors", an_array);
     c.need("basis", is_strings, "a list of radicands");
-    c.need("n", is_count, "a count");
+    c.need("n", a_count);
     if (c.problem.empty()) {
       const bool empty = a["verdict"] == "not_robust";
       c.expect(empty == a.contains("longest_chain") || a["empty_round"] == 0, "longest_chain iff not robust");
