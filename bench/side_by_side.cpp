@@ -64,28 +64,28 @@ void motion_fields(const Grip<FT>& grip, const Pose<FT>& pose) {
   benchmark::DoNotOptimize(grip.s_Q(pose));
 }
 
-template <class FT>
-void BM_motion(benchmark::State& state) {
+/// motion's work per query; track's adds the tracking edge check and the tracking state.
+template <class FT, bool track>
+void grip_op(benchmark::State& state) {
   auto t = rotations<FT>();
   std::size_t k = 0;
   for (auto _ : state) {
     Grip<FT> grip = make_grip<FT>();
+    if constexpr (track) check_tracking_edge(grip, 1);
     Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
     motion_fields(grip, pose);
+    if constexpr (track) benchmark::DoNotOptimize(tracking_state(grip, 1, pose));
   }
 }
 
 template <class FT>
+void BM_motion(benchmark::State& state) {
+  grip_op<FT, false>(state);
+}
+
+template <class FT>
 void BM_track(benchmark::State& state) {
-  auto t = rotations<FT>();
-  std::size_t k = 0;
-  for (auto _ : state) {
-    Grip<FT> grip = make_grip<FT>();
-    check_tracking_edge(grip, 1);
-    Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
-    motion_fields(grip, pose);
-    benchmark::DoNotOptimize(tracking_state(grip, 1, pose));
-  }
+  grip_op<FT, true>(state);
 }
 
 // ---- orientation ----
