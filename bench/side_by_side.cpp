@@ -55,34 +55,37 @@ Grip<FT> make_grip() {
   return Grip<FT>(tri, 2, 0, Point2<FT>(frac<FT>(1, 2), frac<FT>(3, 2)), Point2<FT>(FT(1), FT(0)));
 }
 
+/// motion's out fields at the pose (G, X, sP, sQ), kept from the optimizer.
 template <class FT>
-void BM_motion(benchmark::State& state) {
+void motion_fields(const Grip<FT>& grip, const Pose<FT>& pose) {
+  benchmark::DoNotOptimize(grip.grip_centre(pose));
+  benchmark::DoNotOptimize(grip.corner(pose));
+  benchmark::DoNotOptimize(grip.s_P(pose));
+  benchmark::DoNotOptimize(grip.s_Q(pose));
+}
+
+/// motion's work per query; track's adds the tracking edge check and the tracking state.
+template <class FT, bool track>
+void grip_op(benchmark::State& state) {
   auto t = rotations<FT>();
   std::size_t k = 0;
   for (auto _ : state) {
     Grip<FT> grip = make_grip<FT>();
+    if constexpr (track) check_tracking_edge(grip, 1);
     Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
-    benchmark::DoNotOptimize(grip.grip_centre(pose));
-    benchmark::DoNotOptimize(grip.corner(pose));
-    benchmark::DoNotOptimize(grip.s_P(pose));
-    benchmark::DoNotOptimize(grip.s_Q(pose));
+    motion_fields(grip, pose);
+    if constexpr (track) benchmark::DoNotOptimize(tracking_state(grip, 1, pose));
   }
 }
 
 template <class FT>
+void BM_motion(benchmark::State& state) {
+  grip_op<FT, false>(state);
+}
+
+template <class FT>
 void BM_track(benchmark::State& state) {
-  auto t = rotations<FT>();
-  std::size_t k = 0;
-  for (auto _ : state) {
-    Grip<FT> grip = make_grip<FT>();
-    check_tracking_edge(grip, 1);
-    Pose<FT> pose = grip.pose_at(t[k++ % t.size()]);
-    benchmark::DoNotOptimize(grip.grip_centre(pose));
-    benchmark::DoNotOptimize(grip.corner(pose));
-    benchmark::DoNotOptimize(grip.s_P(pose));
-    benchmark::DoNotOptimize(grip.s_Q(pose));
-    benchmark::DoNotOptimize(tracking_state(grip, 1, pose));
-  }
+  grip_op<FT, true>(state);
 }
 
 // ---- orientation ----
