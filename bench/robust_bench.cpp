@@ -104,7 +104,7 @@ ConvexPolygon<FT> circle_polygon(int n, int* radius) {
       ConvexPolygon<FT> p(v);
       *radius = R;
       return p;
-    } catch (const InputError&) {
+    } catch (const PreconditionError&) {
       if (R > (1 << 20)) throw;
     }
   }

@@ -2,7 +2,7 @@
 //
 // The bytes are the file `dexrot draw FILE` reads: an oracle query or a corpus
 // entry. Findings (abort):
-//  - draw_svg_text throwing anything but dexrot::InputError (an exception of
+//  - draw_svg_text throwing anything but dexrot::io::InputError (an exception of
 //    the core or of nlohmann is a bug: draw must give the oracle's error);
 //  - an InputError with an empty message;
 //  - a picture that is not one SVG document (it must start with "<svg" and
@@ -16,7 +16,7 @@
 
 #include "draw.hpp"
 
-#include "dexrot/field.hpp"
+#include "dexrot/io/errors.hpp"
 
 #include <string>
 #include <string_view>
@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string svg;
   try {
     svg = dexrot::tool::draw_svg_text(text);
-  } catch (const dexrot::InputError& e) {
+  } catch (const dexrot::io::InputError& e) {
     if (std::string_view(e.what()).empty()) fail(kHarness, "an InputError without a message\ninput: " + excerpt);
     return 0;
   } catch (const std::exception& e) {

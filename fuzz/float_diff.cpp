@@ -7,7 +7,8 @@
 // (<kind>/<flavor>-<hash>.json, one oracle query each) for `float_foil` and
 // people to look at; the committed evidence in corpus/counterexamples/float.*
 // is written by float_foil from fixed seeds. Findings that abort: the exact
-// side throws anything but InputError, or the oracle's answer differs from
+// side throws anything but an input error (io's InputError; the core's
+// PreconditionError arrives as one), or the oracle's answer differs from
 // the core's values (float_model.cpp: oracle_agrees).
 #include "dexrot/claims/source.hpp"
 #include "fdp_source.hpp"

@@ -202,7 +202,7 @@ void compare_pusher(FloatKind kind, const json& q, FloatVerdict& v) {
   check_tracking_edge(g, k);
   Pose<Q> pose = g.pose_at(io::rational_field<Q>(q, "t"));
   Q sC = io::rational_field<Q>(q, "sC");
-  if (!claims::in_unit_interval(sC)) throw InputError(ErrorCode::not_on_edge, "sC must lie in [0, 1]");
+  if (!claims::in_unit_interval(sC)) throw io::InputError(io::ErrorCode::not_on_edge, "sC must lie in [0, 1]");
   const auto ek = static_cast<std::size_t>(k);
   Pt C_body = g.polygon().edge_point(ek, sC);
   TrackingState<Q> st = tracking_state(g, ek, pose);
@@ -262,7 +262,7 @@ void compare_events(const json& q, FloatVerdict& v) {
   long long k = io::index_field(q, "k");
   g.polygon().check_index(k, "k");
   const json& s = io::require_field(q, "sense");
-  if (s != "ccw" && s != "cw") throw InputError(ErrorCode::parse, "sense");
+  if (s != "ccw" && s != "cw") throw io::InputError(io::ErrorCode::parse, "sense");
   Sense sense = s == "ccw" ? Sense::ccw : Sense::cw;
   TrackingEvent<Q> ev = first_event(g, static_cast<std::size_t>(k), sense);
   std::string decision;
@@ -408,13 +408,15 @@ std::string FloatVerdict::flavor() const {
 FloatVerdict float_compare(FloatKind kind, const json& query) {
   FloatVerdict v;
   try {
-    switch (kind) {
-      case FloatKind::rotation_sense:
-      case FloatKind::concurrency: compare_pusher(kind, query, v); break;
-      case FloatKind::region_exists: compare_region(query, v); break;
-      case FloatKind::event_order: compare_events(query, v); break;
-    }
-  } catch (const InputError& e) {
+    io::with_input_errors([&] {  // the core's preconditions, as the oracle reports them
+      switch (kind) {
+        case FloatKind::rotation_sense:
+        case FloatKind::concurrency: compare_pusher(kind, query, v); break;
+        case FloatKind::region_exists: compare_region(query, v); break;
+        case FloatKind::event_order: compare_events(query, v); break;
+      }
+    });
+  } catch (const io::InputError& e) {
     if (v.valid) throw;  // the exact side accepted the query; something later failed: a bug
     v.why = e.what();
   }

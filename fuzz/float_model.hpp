@@ -55,7 +55,7 @@ json float_case(FloatKind kind, claims::Source& src);
 
 struct FloatVerdict {
   bool valid = false;  ///< the exact core accepts the query
-  std::string why;     ///< when not valid: the core's InputError message
+  std::string why;     ///< when not valid: the message of the core's (or io's) error
   json exact;          ///< {"decision": ..., exact values as text}
   json dbl;            ///< {"decision": ..., the double values}
   json off;            ///< how far off the double quantities were

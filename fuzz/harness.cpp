@@ -73,13 +73,7 @@ void run_claim_group(std::string_view harness, const std::vector<const Claim*>& 
   }
 }
 
-bool is_known_error_code(std::string_view code) {
-  for (ErrorCode c : {ErrorCode::parse, ErrorCode::not_convex, ErrorCode::not_ccw, ErrorCode::degenerate,
-                      ErrorCode::not_on_edge, ErrorCode::parallel_edges, ErrorCode::bad_index, ErrorCode::unsupported,
-                      ErrorCode::too_large, ErrorCode::no_solution})
-    if (code_name(c) == code) return true;
-  return false;
-}
+bool is_known_error_code(std::string_view code) { return io::code_named(code).has_value(); }
 
 namespace {
 
@@ -91,11 +85,9 @@ bool is_rational(const json& v) {
   const std::string& s = v.get_ref<const std::string&>();
   if (s.empty() || s.size() > 100000) return false;
   try {
-    return to_text(parse_rational<Rational>(s)) == s;
-  } catch (const InputError&) {  // too_large for > 512 characters: check the characters only
-    for (char c : s)
-      if (!((c >= '0' && c <= '9') || c == '-' || c == '/')) return false;
-    return s.size() > max_rational_chars;
+    return to_text(parse_rational<Rational>(s)) == s;  // the core's parse: no input limit
+  } catch (const PreconditionError&) {  // malformed_rational
+    return false;
   }
 }
 bool is_point(const json& v) { return v.is_array() && v.size() == 2 && is_rational(v[0]) && is_rational(v[1]); }

@@ -7,9 +7,9 @@
 //  - an answer line that is not one compact JSON object;
 //  - an answer that is not well-typed (harness.cpp: answer_problem): an error
 //    object without a known code and a message, an `internal` error (an
-//    exception other than InputError: a bug), a successful answer missing a
-//    field of its op or with a field of the wrong type (rationals must be
-//    canonical "p/q" text);
+//    exception other than InputError or the core's PreconditionError: a bug),
+//    a successful answer missing a field of its op or with a field of the
+//    wrong type (rationals must be canonical "p/q" text);
 //  - a query object whose "id" (or string "op") is not echoed.
 //  - a line over 1 MiB (its '\r' counted, issue 11 item 1) not answered
 //    too_large, or a line within 1 MiB answered as if it were over.

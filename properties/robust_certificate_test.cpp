@@ -126,7 +126,7 @@ TEST(RobustCertificates, EveryTheoremEntryRecheckedFromScratch) {
           if (auto sn = sense_towards(grip, EventKind::blocked_j)) {
             try {
               blocks = reaches(first_event(grip, l, *sn), EventKind::blocked_j);
-            } catch (const InputError&) {
+            } catch (const PreconditionError&) {
               blocks = false;  // the pusher would start off its edge
             }
           }

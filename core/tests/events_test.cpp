@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -261,8 +262,8 @@ std::vector<Config<FT>> random_configs(int wanted, unsigned seed) {
     if (c.P == c.Q) continue;
     try {
       (void)all_candidate_events(c.grip(), k, Sense::ccw);
-    } catch (const InputError& e) {
-      if (e.code() == ErrorCode::not_on_edge) continue;
+    } catch (const PreconditionError& e) {
+      if (e.violation() == Violation::not_on_edge) continue;
       throw;
     }
     out.push_back(c);
@@ -766,7 +767,7 @@ TYPED_TEST(EventsTest, StartAtVertexSecondDerivativeOutward) {
     EXPECT_EQ(f.s_P.gamma, FT(0));
     FT sM0 = f.s_M.at_start();
     if (sM0 < FT(0) || sM0 > FT(1)) {
-      EXPECT_THROW(first_event(g, k, Sense::ccw), InputError);
+      EXPECT_THROW(first_event(g, k, Sense::ccw), PreconditionError);
       continue;
     }
     for (Sense sense : {Sense::ccw, Sense::cw}) {
@@ -779,30 +780,30 @@ TYPED_TEST(EventsTest, StartAtVertexSecondDerivativeOutward) {
   }
 }
 
-TYPED_TEST(EventsTest, InputErrors) {
+TYPED_TEST(EventsTest, PreconditionErrors) {
   using FT = TypeParam;
   auto tri = poly<FT>({{0, 0}, {4, 0}, {2, 4}});
-  auto code_of = [](auto&& f) {
+  auto code_of = [](auto&& f) -> std::optional<Violation> {
     try {
       f();
-    } catch (const InputError& e) {
-      return e.code();
+    } catch (const PreconditionError& e) {
+      return e.violation();
     }
-    return ErrorCode::unsupported;  // "no error" marker for the test
+    return std::nullopt;  // no error
   };
   Grip<FT> g(tri, 0, 2, Point2<FT>(q<FT>(5, 2), FT(0)), pt<FT>(1, 2));
-  EXPECT_EQ(code_of([&] { first_event(g, 0, Sense::ccw); }), ErrorCode::bad_index);
-  EXPECT_EQ(code_of([&] { first_event(g, 2, Sense::ccw); }), ErrorCode::bad_index);
-  EXPECT_EQ(code_of([&] { first_event(g, 3, Sense::cw); }), ErrorCode::bad_index);
+  EXPECT_EQ(code_of([&] { first_event(g, 0, Sense::ccw); }), Violation::bad_index);
+  EXPECT_EQ(code_of([&] { first_event(g, 2, Sense::ccw); }), Violation::bad_index);
+  EXPECT_EQ(code_of([&] { first_event(g, 3, Sense::cw); }), Violation::bad_index);
   // P == Q == A, the shared vertex of e0 and e2
   Grip<FT> same(tri, 0, 2, pt<FT>(0, 0), pt<FT>(0, 0));
-  EXPECT_EQ(code_of([&] { first_event(same, 1, Sense::ccw); }), ErrorCode::degenerate);
+  EXPECT_EQ(code_of([&] { first_event(same, 1, Sense::ccw); }), Violation::degenerate);
   // flat triangle: G = (10, -8), its foot on BC has parameter -4/41
   auto flat = poly<FT>({{0, 0}, {10, 0}, {1, 1}});
   Grip<FT> off(flat, 0, 2, pt<FT>(10, 0), pt<FT>(1, 1));
   EXPECT_EQ(tracking_state(off, 1, off.pose_at(FT(0))).s_M, q<FT>(-4, 41));
-  EXPECT_EQ(code_of([&] { first_event(off, 1, Sense::ccw); }), ErrorCode::not_on_edge);
-  EXPECT_EQ(code_of([&] { first_event(g, 1, Sense::ccw); }), ErrorCode::unsupported);  // valid: no error
+  EXPECT_EQ(code_of([&] { first_event(off, 1, Sense::ccw); }), Violation::not_on_edge);
+  EXPECT_EQ(code_of([&] { first_event(g, 1, Sense::ccw); }), std::nullopt);  // valid: no error
 }
 
 }  // namespace

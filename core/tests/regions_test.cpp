@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <vector>
 
 namespace {
@@ -205,20 +206,20 @@ TYPED_TEST(RegionsTest, DistanceRangeEitherOrder) {
 TYPED_TEST(RegionsTest, BadIndices) {
   using FT = TypeParam;
   auto tri = poly<FT>({{0, 0}, {4, 0}, {1, 3}});
-  auto code_of = [&](long long i, long long j, long long k) {
+  auto code_of = [&](long long i, long long j, long long k) -> std::optional<Violation> {
     try {
       (void)blocking_regions(tri, i, j, k);
-    } catch (const InputError& e) {
-      return e.code();
+    } catch (const PreconditionError& e) {
+      return e.violation();
     }
-    return ErrorCode::unsupported;  // marker: no error
+    return std::nullopt;  // no error
   };
-  EXPECT_EQ(code_of(0, 1, 3), ErrorCode::bad_index);
-  EXPECT_EQ(code_of(-1, 1, 2), ErrorCode::bad_index);
-  EXPECT_EQ(code_of(0, 0, 2), ErrorCode::bad_index);
-  EXPECT_EQ(code_of(0, 1, 0), ErrorCode::bad_index);
-  EXPECT_EQ(code_of(1, 2, 2), ErrorCode::bad_index);
-  EXPECT_EQ(code_of(0, 1, 2), ErrorCode::unsupported);  // valid
+  EXPECT_EQ(code_of(0, 1, 3), Violation::bad_index);
+  EXPECT_EQ(code_of(-1, 1, 2), Violation::bad_index);
+  EXPECT_EQ(code_of(0, 0, 2), Violation::bad_index);
+  EXPECT_EQ(code_of(0, 1, 0), Violation::bad_index);
+  EXPECT_EQ(code_of(1, 2, 2), Violation::bad_index);
+  EXPECT_EQ(code_of(0, 1, 2), std::nullopt);  // valid
 }
 
 }  // namespace

@@ -117,20 +117,21 @@ TEST(SmallRational, ParsesLikeMpq) {
     std::string want, got;
     try {
       want = to_text(parse_rational<Rational>(text));
-    } catch (const InputError& e) {
-      want = std::string("error ") + code_name(e.code()).data() + ": " + e.what();
+    } catch (const PreconditionError& e) {
+      want = std::string("error ") + violation_name(e.violation()).data() + ": " + e.what();
     }
     try {
       SmallRational x = parse_rational<SmallRational>(text);
       expect_canonical(x);
       got = to_text(x);
-    } catch (const InputError& e) {
-      got = std::string("error ") + code_name(e.code()).data() + ": " + e.what();
+    } catch (const PreconditionError& e) {
+      got = std::string("error ") + violation_name(e.violation()).data() + ": " + e.what();
     }
     EXPECT_EQ(got, want) << '"' << text << '"';
   }
-  std::string long_text(600, '1');
-  EXPECT_THROW(parse_rational<SmallRational>(long_text), InputError);
+  std::string long_text(600, '1');  // no limit in the core (io's reader has one: oracle_test Numbers.LengthLimit)
+  EXPECT_EQ(to_text(parse_rational<SmallRational>(long_text)), to_text(parse_rational<Rational>(long_text)));
+  EXPECT_EQ(to_text(parse_rational<SmallRational>(long_text)), long_text);
 }
 
 // ---- the filtered orientation ----

@@ -642,8 +642,8 @@ Agreement check_against_simulation(const ConvexPolygon<FT>& P) {
             ev = first_event(*grip, L.to.k, *sense);
             reached = reaches(*ev, EventKind::blocked_j);
           }
-        } catch (const InputError& e) {
-          EXPECT_EQ(e.code(), ErrorCode::not_on_edge) << where << ": " << e.what();
+        } catch (const PreconditionError& e) {
+          EXPECT_EQ(e.violation(), Violation::not_on_edge) << where << ": " << e.what();
         }
       }
       ++agr.checked;

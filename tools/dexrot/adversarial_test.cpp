@@ -165,8 +165,8 @@ TEST(Adversarial, Item4DrawRefusesDeepNesting) {
     try {
       dexrot::tool::draw_svg_text(input);
       ADD_FAILURE() << "drew a 70,000-level document";
-    } catch (const dexrot::InputError& e) {
-      EXPECT_EQ(e.code(), dexrot::ErrorCode::too_large) << e.what();
+    } catch (const dexrot::io::InputError& e) {
+      EXPECT_EQ(e.code(), dexrot::io::ErrorCode::too_large) << e.what();
     }
   }
 }

@@ -29,6 +29,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/oracle.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,8 +47,7 @@ json validate_with_oracle(const json& query) {
   std::string code = io::error_code_of(ans);
   if (code.empty()) return ans;
   std::string message = ans["error"].value("message", "");
-  for (int c = 0; c <= static_cast<int>(ErrorCode::no_solution); ++c)
-    if (code_name(static_cast<ErrorCode>(c)) == code) throw InputError(static_cast<ErrorCode>(c), message);
+  if (std::optional<io::ErrorCode> c = io::code_named(code)) throw io::InputError(*c, message);
   throw std::runtime_error(code + ": " + message);  // "internal": a bug in dexrot
 }
 
@@ -79,7 +79,7 @@ std::string draw_svg(const json& input) {
   else {
     std::string ops;
     for (const auto& n : drawable_ops()) ops += (ops.empty() ? "" : ", ") + n;
-    throw InputError(ErrorCode::unsupported, "op \"" + op + "\" has no picture; dexrot draw takes " + ops);
+    throw io::InputError(io::ErrorCode::unsupported, "op \"" + op + "\" has no picture; dexrot draw takes " + ops);
   }
   if (entry) {
     pic.title = input.value("claim", std::string("?")) + " [" + input.value("reading", std::string("?")) + "]";
@@ -99,7 +99,7 @@ std::string draw_svg(const json& input) {
 
 std::string draw_svg_text(std::string_view text) {
   if (text.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos)
-    throw InputError(ErrorCode::parse, "empty input: expected one JSON object, such as {\"op\": \"track\", ...}");
+    throw io::InputError(io::ErrorCode::parse, "empty input: expected one JSON object, such as {\"op\": \"track\", ...}");
   io::check_json_depth(text);  // the oracle's guard: copying and printing deeper JSON could overflow the stack
   json input;
   try {
@@ -107,8 +107,8 @@ std::string draw_svg_text(std::string_view text) {
   } catch (const json::exception& e) {
     std::string_view what = e.what();
     std::size_t close = what.find("] ");
-    throw InputError(ErrorCode::parse,
-                     "malformed JSON: " + std::string(close == std::string_view::npos ? what : what.substr(close + 2)));
+    throw io::InputError(io::ErrorCode::parse,
+                         "malformed JSON: " + std::string(close == std::string_view::npos ? what : what.substr(close + 2)));
   }
   return draw_svg(input);
 }

@@ -17,7 +17,7 @@ namespace dexrot::tool {
 
 /// The SVG document for `input`: an oracle query object ({"op": ..., ...}) or a
 /// corpus entry (an object with an "input" query; its claim, reading and
-/// statement become the title). Bad input throws dexrot::InputError with the
+/// statement become the title). Bad input throws dexrot::io::InputError with the
 /// code and message the oracle gives for the same query (plus draw's own
 /// checks, e.g. the optional track field "sC"); an op without a picture
 /// ("ops") throws unsupported.

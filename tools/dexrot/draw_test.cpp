@@ -286,8 +286,8 @@ TEST(Draw, EveryCorpusEntry) {
       try {
         draw_svg_text(text);
         ADD_FAILURE() << "expected the oracle's error";
-      } catch (const dexrot::InputError& e) {
-        EXPECT_EQ(std::string(dexrot::code_name(e.code())), entry["witness"]["oracle"]["error_code"].get<std::string>());
+      } catch (const dexrot::io::InputError& e) {
+        EXPECT_EQ(std::string(dexrot::io::code_name(e.code())), entry["witness"]["oracle"]["error_code"].get<std::string>());
       }
       continue;
     }
@@ -314,8 +314,8 @@ void expect_oracle_error(const json& q, const std::string& code) {
   try {
     draw_svg(q);
     ADD_FAILURE() << "no error";
-  } catch (const dexrot::InputError& e) {
-    EXPECT_EQ(std::string(dexrot::code_name(e.code())), code);
+  } catch (const dexrot::io::InputError& e) {
+    EXPECT_EQ(std::string(dexrot::io::code_name(e.code())), code);
     EXPECT_EQ(std::string(e.what()), ans["error"]["message"].get<std::string>());
   }
 }
@@ -355,8 +355,8 @@ TEST(Draw, BadInputGetsTheOraclesError) {
   try {
     draw_svg(entry);
     ADD_FAILURE() << "no error";
-  } catch (const dexrot::InputError& e) {
-    EXPECT_EQ(e.code(), dexrot::ErrorCode::unsupported);
+  } catch (const dexrot::io::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::io::ErrorCode::unsupported);
   }
 }
 
@@ -364,15 +364,15 @@ TEST(Draw, MalformedJsonAndPictureLessOps) {
   try {
     draw_svg_text("{\"op\": ");
     ADD_FAILURE() << "no error";
-  } catch (const dexrot::InputError& e) {
-    EXPECT_EQ(e.code(), dexrot::ErrorCode::parse);
+  } catch (const dexrot::io::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::io::ErrorCode::parse);
     EXPECT_EQ(std::string(e.what()).rfind("malformed JSON: ", 0), 0u) << e.what();
   }
   try {
     draw_svg(json{{"op", "ops"}});
     ADD_FAILURE() << "no error";
-  } catch (const dexrot::InputError& e) {
-    EXPECT_EQ(e.code(), dexrot::ErrorCode::unsupported);
+  } catch (const dexrot::io::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::io::ErrorCode::unsupported);
   }
 }
 
@@ -387,15 +387,15 @@ TEST(Draw, DeepNestingIsTooLarge) {
     try {
       draw_svg_text(text);
       ADD_FAILURE() << "no error";
-    } catch (const dexrot::InputError& e) {
-      EXPECT_EQ(e.code(), dexrot::ErrorCode::too_large);
+    } catch (const dexrot::io::InputError& e) {
+      EXPECT_EQ(e.code(), dexrot::io::ErrorCode::too_large);
       EXPECT_NE(std::string(e.what()).find("nested deeper than 64"), std::string::npos) << e.what();
     }
   }
   // At the limit it draws (64 levels in all, the query object included).
   const std::string ok = std::string(62, '[') + std::string(62, ']');
   EXPECT_TRUE(well_formed(draw_svg_text(query + ",\"id\":[" + ok + "]}")));
-  EXPECT_THROW(draw_svg_text(query + ",\"id\":[[" + ok + "]]}"), dexrot::InputError);
+  EXPECT_THROW(draw_svg_text(query + ",\"id\":[[" + ok + "]]}"), dexrot::io::InputError);
 }
 
 TEST(Draw, StatementIsEscaped) {

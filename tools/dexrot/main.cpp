@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
     std::string svg;
     try {
       svg = dexrot::tool::draw_svg_text(*text);
-    } catch (const dexrot::InputError& e) {
-      std::cerr << "dexrot draw: " << dexrot::code_name(e.code()) << ": " << e.what() << "\n";
+    } catch (const dexrot::io::InputError& e) {
+      std::cerr << "dexrot draw: " << dexrot::io::code_name(e.code()) << ": " << e.what() << "\n";
       return 2;
     } catch (const std::exception& e) {
       std::cerr << "dexrot draw: internal: " << e.what() << "\n";

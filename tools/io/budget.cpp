@@ -1,7 +1,7 @@
 // budget.cpp - work estimates per op (budget.hpp; ORACLE.md "Cost").
 #include "dexrot/io/budget.hpp"
 
-#include "dexrot/field.hpp"
+#include "dexrot/io/errors.hpp"
 
 #include <algorithm>
 #include <string>

@@ -59,7 +59,7 @@ Rational r(const char* text) { return dexrot::parse_rational<Rational>(text); }
 /// A rational of an answer ("p/q") or of a query (also a JSON integer).
 Rational q(const json& v) {
   if (v.is_number_integer()) return Rational(v.get<long long>());
-  return dexrot::parse_rational<Rational>(v.get<std::string>(), std::size_t(-1));  // answers may exceed the input limit
+  return dexrot::parse_rational<Rational>(v.get<std::string>());  // answers may exceed the input limit: the core has none
 }
 V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
 V vec(long long x, long long y) { return {Rational(x), Rational(y)}; }

@@ -649,6 +649,8 @@ json answer(const json& query) {
     return dispatch(query);
   } catch (const InputError& e) {
     return error_answer(code_name(e.code()), e.what(), query);
+  } catch (const PreconditionError& e) {  // a core precondition: its protocol code, the core's message
+    return error_answer(code_name(protocol_code(e.violation())), e.what(), query);
   } catch (const std::exception& e) {
     return error_answer(internal_code, internal_message(e.what()), query);
   } catch (...) {

@@ -27,8 +27,8 @@ namespace {
 
 using nlohmann::json;
 using dexrot::CppRational;
-using dexrot::ErrorCode;
-using dexrot::InputError;
+using dexrot::io::ErrorCode;
+using dexrot::io::InputError;
 using dexrot::Rational;
 using V = dexrot::Vec2<Rational>;
 namespace io = dexrot::io;
@@ -287,6 +287,28 @@ TEST(Registry, RegisteredOpsAnswerAndTheirErrorsAreClassified) {
   EXPECT_EQ(ask_text(R"({"op":"test_echo"})")["replaced"], true);
 }
 
+// A core precondition thrown through an op is answered with its protocol code
+// (io/errors.hpp: protocol_code) and the core's message.
+TEST(Registry, CorePreconditionsAnswerTheirProtocolCode) {
+  using dexrot::PreconditionError;
+  using dexrot::Violation;
+  for (Violation v : {Violation::malformed_rational, Violation::degenerate, Violation::not_convex, Violation::not_ccw,
+                      Violation::bad_index, Violation::parallel_edges, Violation::not_on_edge}) {
+    io::register_op("test_precondition", [v](const json&) -> json { throw PreconditionError(v, "core says no"); });
+    json a = ask({{"op", "test_precondition"}, {"id", 4}});
+    const std::string want = v == Violation::malformed_rational ? "parse" : std::string(dexrot::violation_name(v));
+    EXPECT_EQ(code_of(a), want) << a.dump();
+    EXPECT_EQ(message_of(a), "core says no");
+    EXPECT_EQ(a["id"], 4);
+    EXPECT_EQ(io::code_name(io::protocol_code(v)), want);
+    InputError as_input(PreconditionError(v, "m"));
+    EXPECT_EQ(io::code_name(as_input.code()), want);
+    EXPECT_EQ(std::string(as_input.what()), "m");
+  }
+  for (io::ErrorCode c : io::error_codes) EXPECT_EQ(io::code_named(io::code_name(c)), c);
+  EXPECT_EQ(io::code_named("internal"), std::nullopt);
+}
+
 // ---- one test per error class ----
 
 TEST(Errors, Parse) {
@@ -443,6 +465,21 @@ TEST(Numbers, LeadingZerosAreDecimal) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.code(), ErrorCode::parse);
   }
+}
+
+// The input limit is io's reader's (the core's parse_rational has none).
+TEST(Numbers, LengthLimit) {
+  const std::string long_text(600, '1');
+  try {
+    io::rational_from_json<dexrot::SmallRational>(long_text, "x");
+    FAIL() << "600 characters accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::too_large);
+    EXPECT_EQ(std::string(e.what()), "field \"x\": rational has 600 characters; the limit is 512");
+  }
+  EXPECT_EQ(dexrot::to_text(io::rational_from_json<Rational>(std::string(io::max_rational_chars, '1'), "x")),
+            std::string(io::max_rational_chars, '1'));
+  EXPECT_THROW(io::rational_from_json<Rational>(std::string(io::max_rational_chars + 1, '1'), "x"), InputError);
 }
 
 TEST(Numbers, DecimalThroughTheOracle) {

@@ -25,8 +25,8 @@ namespace {
 /// goes. Nesting deeper than the oracle's limit: InputError(too_large).
 json to_json(py::handle value, const py::handle& fraction, std::size_t depth = 0) {
   if (depth > dexrot::io::max_json_depth)
-    throw dexrot::InputError(dexrot::ErrorCode::too_large,
-                             "JSON nested deeper than " + std::to_string(dexrot::io::max_json_depth) + " levels");
+    throw dexrot::io::InputError(dexrot::io::ErrorCode::too_large,
+                                 "JSON nested deeper than " + std::to_string(dexrot::io::max_json_depth) + " levels");
   if (value.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::int_>(value)) {
@@ -123,8 +123,8 @@ py::object query(const py::object& q, bool fractions) {
     json in = to_json(q, fraction);
     py::gil_scoped_release release;
     answer = dexrot::io::answer(in);
-  } catch (const dexrot::InputError& e) {  // nested too deep: the oracle's line answer
-    answer = dexrot::io::error_answer(dexrot::code_name(e.code()), e.what());
+  } catch (const dexrot::io::InputError& e) {  // nested too deep: the oracle's line answer
+    answer = dexrot::io::error_answer(dexrot::io::code_name(e.code()), e.what());
   }
   return to_python(answer, fractions ? fraction : py::none(), true);
 }

@@ -313,16 +313,17 @@ template <class FT>
 void validate_tracking_edge(const Grip<FT>& grip, std::size_t k) {
   check_tracking_edge(grip, static_cast<long long>(k));  // tracking.hpp: range, k != i, j
   if (grip.P() == grip.Q())
-    throw InputError(ErrorCode::degenerate,
-                     "P == Q (both at the shared vertex of e_i and e_j): the grip does not determine a motion");
+    throw PreconditionError(Violation::degenerate,
+                            "P == Q (both at the shared vertex of e_i and e_j): the grip does not determine a motion");
 }
 
 template <class FT>
 void validate_tracking_start(const ContactForms<FT>& forms) {
   FT s0 = forms.s_M.at_start();
   if (sign_of(s0) < 0 || sign_of(FT(s0 - 1)) > 0)
-    throw InputError(ErrorCode::not_on_edge, "tracking contact M (the foot of G on e_k) is not on the closed edge e_k "
-                                             "at the reference pose (s_M = " + to_text(s0) + ")");
+    throw PreconditionError(Violation::not_on_edge,
+                            "tracking contact M (the foot of G on e_k) is not on the closed edge e_k "
+                            "at the reference pose (s_M = " + to_text(s0) + ")");
 }
 
 }  // namespace detail
@@ -331,7 +332,7 @@ void validate_tracking_start(const ContactForms<FT>& forms) {
 /// occurrence of blocked_j and of blocked_i in theta in (0, pi] (cw: [-pi, 0)),
 /// and for each contact its first exit from its edge (theta = 0 for an
 /// immediate exit, see the header). Ties keep the order blocked_j, blocked_i,
-/// leaves P, Q, R. Throws InputError: bad_index (k out of range or k = i, j),
+/// leaves P, Q, R. Throws PreconditionError: bad_index (k out of range or k = i, j),
 /// degenerate (P == Q), not_on_edge (M(0) not on the closed e_k).
 template <class FT>
 std::vector<EventCandidate<FT>> all_candidate_events(const Grip<FT>& grip, std::size_t k, Sense sense) {

@@ -14,6 +14,8 @@
 #include <boost/multiprecision/gmp.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
 
+#include "dexrot/errors.hpp"
+
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -43,48 +45,6 @@ template <class FT>
 FT square(const FT& x) {
   return x * x;
 }
-
-/// The error classes of the oracle protocol (SPEC 4). Every rejected input
-/// carries one of these, never a crash.
-enum class ErrorCode {
-  parse,
-  not_convex,
-  not_ccw,
-  degenerate,
-  not_on_edge,
-  parallel_edges,
-  bad_index,
-  unsupported,
-  too_large,
-  no_solution,
-};
-
-constexpr std::string_view code_name(ErrorCode c) {
-  switch (c) {
-    case ErrorCode::parse: return "parse";
-    case ErrorCode::not_convex: return "not_convex";
-    case ErrorCode::not_ccw: return "not_ccw";
-    case ErrorCode::degenerate: return "degenerate";
-    case ErrorCode::not_on_edge: return "not_on_edge";
-    case ErrorCode::parallel_edges: return "parallel_edges";
-    case ErrorCode::bad_index: return "bad_index";
-    case ErrorCode::unsupported: return "unsupported";
-    case ErrorCode::too_large: return "too_large";
-    case ErrorCode::no_solution: return "no_solution";
-  }
-  return "unknown";
-}
-
-/// Thrown for every input the model rejects; `code` names the class.
-class InputError : public std::runtime_error {
- public:
-  InputError(ErrorCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
-  ErrorCode code() const { return code_; }
-
- private:
-  ErrorCode code_;
-};
 
 /// The trial divisors of square_split: every prime below this bound.
 inline constexpr unsigned square_split_bound = 1024;
@@ -180,23 +140,14 @@ std::string to_text(const FT& x) {
   return num.str() + "/" + den.str();
 }
 
-/// Upper bound on the characters of one rational in input text. Larger inputs
-/// are rejected with `too_large` instead of running for minutes.
-inline constexpr std::size_t max_rational_chars = 512;
-
-/// Parses "-3/4", "5", "+7", "0.125", "-.5", "12." exactly. Throws InputError(parse)
-/// on anything else, InputError(too_large) above `limit` characters (the input
-/// limit max_rational_chars; readers of the oracle's own answers, which may be
-/// longer, pass a larger one).
+/// Parses "-3/4", "5", "+7", "0.125", "-.5", "12." exactly, of any length (a
+/// limit on input text is the reader's, e.g. the oracle's 512 characters). Throws
+/// PreconditionError(malformed_rational) on anything else.
 template <class FT>
-FT parse_rational(std::string_view text, std::size_t limit = max_rational_chars) {
-  if (text.size() > limit)
-    throw InputError(ErrorCode::too_large,
-                     "rational has " + std::to_string(text.size()) + " characters; the limit is " +
-                         std::to_string(limit));
+FT parse_rational(std::string_view text) {
   auto fail = [&](const char* why) -> FT {
-    throw InputError(ErrorCode::parse,
-                     std::string("bad rational \"") + std::string(text.substr(0, 64)) + "\": " + why);
+    throw PreconditionError(Violation::malformed_rational,
+                            std::string("bad rational \"") + std::string(text.substr(0, 64)) + "\": " + why);
   };
   if (text.empty()) return fail("empty");
   std::size_t pos = 0;

@@ -151,7 +151,7 @@ std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
 
 /// Runs the gait. `edges` = (a, b, c), P on closed e_a and Q on closed e_b are
 /// the first step's fixed fingers (body = plane at the start), the request is
-/// a signed exact angle (its sign gives the sense). Throws InputError for bad
+/// a signed exact angle (its sign gives the sense). Throws PreconditionError for bad
 /// input (indices, contacts off their edges, P == Q); a gait that cannot go on
 /// returns with `reason` set.
 ///
@@ -166,14 +166,14 @@ template <class FT>
 GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::size_t>& sequence, Point2<FT> P,
                         Point2<FT> Q, const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
   const std::size_t p = sequence.size();
-  if (p < 3) throw InputError(ErrorCode::bad_index, "the gait needs at least three edges");
+  if (p < 3) throw PreconditionError(Violation::bad_index, "the gait needs at least three edges");
   for (std::size_t e : sequence) poly.check_index(static_cast<long long>(e), "edges[]");
   // The windows the steps use: all cyclic ones once the gait can wrap, else the first max_steps.
   const std::size_t windows = max_steps + 2 > p ? p : max_steps;
   for (std::size_t a = 0; a < windows; ++a)
     if (sequence[a] == sequence[(a + 1) % p] || sequence[a] == sequence[(a + 2) % p] ||
         sequence[(a + 1) % p] == sequence[(a + 2) % p])
-      throw InputError(ErrorCode::bad_index, "every three consecutive edges of the gait must be distinct");
+      throw PreconditionError(Violation::bad_index, "every three consecutive edges of the gait must be distinct");
   std::array<std::size_t, 3> edges{sequence[0], sequence[1], sequence[2]};
   GaitResult<FT> out;
   const AngleValue<FT> zero = AngleValue<FT>::zero();

@@ -62,14 +62,14 @@ class Grip {
       : poly_(poly), P_(std::move(P)), Q_(std::move(Q)) {
     poly.check_index(i, "i");
     poly.check_index(j, "j");
-    if (i == j) throw InputError(ErrorCode::bad_index, "the fixed fingers need two different edges (i == j)");
+    if (i == j) throw PreconditionError(Violation::bad_index, "the fixed fingers need two different edges (i == j)");
     i_ = static_cast<std::size_t>(i);
     j_ = static_cast<std::size_t>(j);
     if (poly.edges_parallel(i_, j_))
-      throw InputError(ErrorCode::parallel_edges,
-                       "edges " + std::to_string(i) + " and " + std::to_string(j) + " are parallel: no grip centre");
-    if (!poly.on_edge(i_, P_)) throw InputError(ErrorCode::not_on_edge, "P is not on the closed edge e_i");
-    if (!poly.on_edge(j_, Q_)) throw InputError(ErrorCode::not_on_edge, "Q is not on the closed edge e_j");
+      throw PreconditionError(Violation::parallel_edges, "edges " + std::to_string(i) + " and " + std::to_string(j) +
+                                                             " are parallel: no grip centre");
+    if (!poly.on_edge(i_, P_)) throw PreconditionError(Violation::not_on_edge, "P is not on the closed edge e_i");
+    if (!poly.on_edge(j_, Q_)) throw PreconditionError(Violation::not_on_edge, "Q is not on the closed edge e_j");
   }
 
   /// Unchecked, as ConvexPolygon(vertices, unvalidated): a rounded copy of a

@@ -19,7 +19,7 @@ inline constexpr Unvalidated unvalidated{};
 template <class FT>
 class ConvexPolygon {
  public:
-  /// Validates and stores. Throws InputError with code degenerate (fewer than
+  /// Validates and stores. Throws PreconditionError: degenerate (fewer than
   /// three vertices, a repeated vertex, three consecutive collinear vertices),
   /// not_ccw (a strictly convex clockwise polygon) or not_convex (anything
   /// else: a reflex vertex, a self-intersecting or multiply-winding outline).
@@ -63,30 +63,31 @@ class ConvexPolygon {
   /// Throws bad_index unless 0 <= i < n.
   void check_index(long long i, const char* name) const {
     if (i < 0 || static_cast<std::size_t>(i) >= v_.size())
-      throw InputError(ErrorCode::bad_index, std::string("edge index ") + name + " = " + std::to_string(i) +
-                                                 " is outside 0.." + std::to_string(v_.size() - 1));
+      throw PreconditionError(Violation::bad_index, std::string("edge index ") + name + " = " + std::to_string(i) +
+                                                        " is outside 0.." + std::to_string(v_.size() - 1));
   }
 
  private:
   void validate() const {
     const std::size_t n = v_.size();
-    if (n < 3) throw InputError(ErrorCode::degenerate, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+    if (n < 3)
+      throw PreconditionError(Violation::degenerate, "a polygon needs at least 3 vertices, got " + std::to_string(n));
     for (std::size_t a = 0; a < n; ++a)  // consecutive repeats: O(n)
       if (vertex(a) == vertex(a + 1))
-        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(a) + " and " +
-                                                    std::to_string((a + 1) % n) + " coincide");
+        throw PreconditionError(Violation::degenerate, "vertices " + std::to_string(a) + " and " +
+                                                           std::to_string((a + 1) % n) + " coincide");
     int left = 0, right = 0;
     for (std::size_t a = 0; a < n; ++a) {
       int o = orientation(vertex(a), vertex(a + 1), vertex(a + 2));
       if (o == 0)
-        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(a) + ", " +
-                                                    std::to_string((a + 1) % n) + ", " +
-                                                    std::to_string((a + 2) % n) + " are collinear");
+        throw PreconditionError(Violation::degenerate, "vertices " + std::to_string(a) + ", " +
+                                                           std::to_string((a + 1) % n) + ", " +
+                                                           std::to_string((a + 2) % n) + " are collinear");
       (o > 0 ? left : right) += 1;
     }
     if (left != 0 && right != 0) {
       check_distinct();
-      throw InputError(ErrorCode::not_convex, "the polygon turns both left and right: it is not convex");
+      throw PreconditionError(Violation::not_convex, "the polygon turns both left and right: it is not convex");
     }
     // All turns agree; the edge directions must also wind exactly once, else
     // the outline is a star (self-intersecting).
@@ -97,10 +98,11 @@ class ConvexPolygon {
     }
     if (wraps != 1) check_distinct();
     if (wraps != 1)
-      throw InputError(ErrorCode::not_convex, "the outline winds " + std::to_string(wraps) +
-                                                  " times: it is self-intersecting, not convex");
+      throw PreconditionError(Violation::not_convex, "the outline winds " + std::to_string(wraps) +
+                                                         " times: it is self-intersecting, not convex");
     if (right > 0)
-      throw InputError(ErrorCode::not_ccw, "the polygon is convex but clockwise; list its vertices counterclockwise");
+      throw PreconditionError(Violation::not_ccw,
+                              "the polygon is convex but clockwise; list its vertices counterclockwise");
   }
 
   /// A repeated (non-consecutive) vertex is reported as degenerate. Only
@@ -114,8 +116,9 @@ class ConvexPolygon {
     std::sort(order.begin(), order.end(), less);
     for (std::size_t a = 0; a + 1 < order.size(); ++a)
       if (v_[order[a]] == v_[order[a + 1]])
-        throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(std::min(order[a], order[a + 1])) + " and " +
-                                                    std::to_string(std::max(order[a], order[a + 1])) + " coincide");
+        throw PreconditionError(Violation::degenerate, "vertices " + std::to_string(std::min(order[a], order[a + 1])) +
+                                                           " and " + std::to_string(std::max(order[a], order[a + 1])) +
+                                                           " coincide");
   }
 
   std::vector<Point2<FT>> v_;

@@ -55,8 +55,8 @@ void check_region_indices(const ConvexPolygon<FT>& poly, long long i, long long 
   poly.check_index(j, "j");
   poly.check_index(k, "k");
   if (i == j || j == k || i == k)
-    throw InputError(ErrorCode::bad_index, "the edges i, j, k must be distinct (got " + std::to_string(i) + ", " +
-                                               std::to_string(j) + ", " + std::to_string(k) + ")");
+    throw PreconditionError(Violation::bad_index, "the edges i, j, k must be distinct (got " + std::to_string(i) +
+                                                      ", " + std::to_string(j) + ", " + std::to_string(k) + ")");
 }
 
 /// Intersects [lo, hi] with {s : 0 <= f0 + s f1 <= 1}; returns false when empty.

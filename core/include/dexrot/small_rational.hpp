@@ -249,7 +249,7 @@ inline std::string to_text<SmallRational>(const SmallRational& x) {
 /// (exact in 64 bits); everything else, including every error, goes through
 /// the mpq reader, so values and error messages are those of mpq.
 template <>
-inline SmallRational parse_rational<SmallRational>(std::string_view text, std::size_t limit) {
+inline SmallRational parse_rational<SmallRational>(std::string_view text) {
   auto read = [&](std::size_t from, std::size_t& end, std::int64_t& out) {
     end = from;
     std::uint64_t v = 0;  // up to 19 digits: below 10^19 < 2^64, no overflow
@@ -261,9 +261,9 @@ inline SmallRational parse_rational<SmallRational>(std::string_view text, std::s
   std::size_t pos = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
   std::size_t e1 = 0, e2 = 0;
   std::int64_t n = 0, d = 1;
-  bool ok = text.size() <= limit && read(pos, e1, n);
+  bool ok = read(pos, e1, n);
   if (ok && e1 != text.size()) ok = text[e1] == '/' && read(e1 + 1, e2, d) && e2 == text.size() && d != 0;
-  if (!ok) return SmallRational(parse_rational<Rational>(text, limit));
+  if (!ok) return SmallRational(parse_rational<Rational>(text));
   if (pos == 1 && text[0] == '-') n = -n;
   return SmallRational(n) / SmallRational(d);
 }

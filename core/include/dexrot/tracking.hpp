@@ -48,7 +48,7 @@ template <class FT>
 void check_tracking_edge(const Grip<FT>& grip, long long k) {
   grip.polygon().check_index(k, "k");
   if (static_cast<std::size_t>(k) == grip.i() || static_cast<std::size_t>(k) == grip.j())
-    throw InputError(ErrorCode::bad_index, "the tracking edge k must differ from i and j");
+    throw PreconditionError(Violation::bad_index, "the tracking edge k must differ from i and j");
 }
 
 template <class FT>

@@ -49,15 +49,17 @@ Pt region_point(const ConvexPolygon<Q>& poly, const BlockingRegions<Q>& r, const
   return poly.edge_point(r.j, r.r2.lo + (r.r2.hi - r.r2.lo) * lambda);
 }
 
-/// Runs the motion; InputError from an invalid start (a contact off its edge,
+/// Runs the motion; an error from an invalid start (a contact off its edge,
 /// P == Q) means the instance does not meet the hypothesis.
 std::optional<TrackingEvent<Q>> event_of(const json& q, std::string* why) {
   try {
-    Grip<Q> g = io::grip_from_query<Q>(q);
-    return first_event(g, k_of(q, g), io::sense_field(q));
-  } catch (const InputError& e) {
-    if (e.code() != ErrorCode::not_on_edge && e.code() != ErrorCode::degenerate &&
-        e.code() != ErrorCode::parallel_edges)
+    return io::with_input_errors([&] {
+      Grip<Q> g = io::grip_from_query<Q>(q);
+      return first_event(g, k_of(q, g), io::sense_field(q));
+    });
+  } catch (const io::InputError& e) {
+    if (e.code() != io::ErrorCode::not_on_edge && e.code() != io::ErrorCode::degenerate &&
+        e.code() != io::ErrorCode::parallel_edges)
       throw;
     *why = e.what();
     return std::nullopt;
@@ -594,7 +596,7 @@ std::optional<ChainStart> chain_start(const json& q, std::string* why) {
   long long fi = io::index_from_json(f[0], "from[0]"), fj = io::index_from_json(f[1], "from[1]"),
             fk = io::index_from_json(f[2], "from[2]");
   long long j = io::index_field(q, "i"), k = io::index_field(q, "j"), l = io::index_field(q, "k");
-  if (fj != j || fk != k) throw InputError(ErrorCode::bad_index, "the grip's edges must be from[1], from[2]");
+  if (fj != j || fk != k) throw io::InputError(io::ErrorCode::bad_index, "the grip's edges must be from[1], from[2]");
   auto r = blocking_regions(poly, fi, fj, fk);
   auto r_next = blocking_regions(poly, j, k, l);
   if (!r || !r_next) return (*why = "regions missing for one of the triples", std::nullopt);

@@ -64,9 +64,9 @@ json gait_query(Source& src, GaitReading reading) {
 
 /// A point of the oracle's answer ([x, y] of exact rational strings). Answers
 /// may hold longer values than the input limit (a long slip gait), so this
-/// reader has none.
+/// reader has none: the core's parse_rational, not io's reader.
 Pt answer_point(const json& v) {
-  auto r = [](const json& x) { return parse_rational<Q>(x.get<std::string>(), std::size_t(-1)); };
+  auto r = [](const json& x) { return parse_rational<Q>(x.get<std::string>()); };
   return {r(v.at(0)), r(v.at(1))};
 }
 
@@ -114,7 +114,8 @@ std::string step_problem(const ConvexPolygon<Q>& poly, const json& step, std::si
 /// Delta_Omega of (previous triple) -> (this triple), or the regions are missing.
 Outcome check_failure_explained(const json& q, const ConvexPolygon<Q>& poly) {
   json answer = io::answer(q);
-  if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+  if (answer.contains("error"))
+    throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
   const json& steps = answer.at("steps");
   if (answer.at("reached").get<bool>() || steps.size() < 2 || steps.back().at("event") != "leaves")
     return not_met("the gait did not stop with a contact leaving after its first step");
@@ -176,7 +177,8 @@ Outcome check_gait(const json& q, GaitReading reading) {
     if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
     answer = io::answer(q);
   }
-  if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+  if (answer.contains("error"))
+    throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
   std::string problem;
   const json& steps = answer.at("steps");
   for (std::size_t n = 0; n < steps.size() && problem.empty(); ++n) {
@@ -298,7 +300,8 @@ Outcome check_polygon_gait(const json& q) {
     o.tags.push_back("start off the polygon");
   } else {
     json answer = io::answer(q);
-    if (answer.contains("error")) throw InputError(ErrorCode::parse, "gait answered an error: " + answer.dump());
+    if (answer.contains("error"))
+      throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
     const std::string reason = answer.value("reason", "");
     const bool at_limit = answer.value("stop", "") == stop_name(GaitStop::step_limit);
     o = met(at_limit, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});

@@ -204,7 +204,7 @@ PusherAt pusher_at(const json& q, const GripAt& ga, std::size_t k) {
   const auto& poly = ga.grip.polygon();
   Q sC = io::rational_field<Q>(q, "sC");
   if (!in_unit_interval(sC))
-    throw InputError(ErrorCode::not_on_edge, "the pusher's edge parameter sC must lie in [0, 1]");
+    throw io::InputError(io::ErrorCode::not_on_edge, "the pusher's edge parameter sC must lie in [0, 1]");
   Pt C_body = poly.edge_point(k, sC);
   auto st = tracking_state(ga.grip, k, ga.pose);
   Vec2<Q> n = ga.pose.direction_to_plane(poly.outward_normal(k));

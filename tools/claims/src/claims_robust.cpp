@@ -219,8 +219,8 @@ Outcome check_step_map(const json& q) {
     try {
       ev = first_event(*grip, to.k, io::sense_field(q));
       simulated = reaches(*ev, EventKind::blocked_j) ? "blocked" : std::string(event_name(ev->kind));
-    } catch (const InputError& e) {
-      if (e.code() != ErrorCode::not_on_edge) throw;
+    } catch (const PreconditionError& e) {
+      if (e.violation() != Violation::not_on_edge) throw;
       simulated = "the pusher starts off its edge";
     }
   }

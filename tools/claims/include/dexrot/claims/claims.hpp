@@ -97,7 +97,7 @@ const Headline* headline_of(const std::string& id);
 const Claim* find_claim(const std::string& id, const std::string& reading);
 
 /// Runs one generated case: draws a query from `src`, checks it. An InputError
-/// from a generated query is a generator bug and is rethrown.
+/// or PreconditionError from a generated query is a generator bug and is rethrown.
 Outcome run_case(const Claim& claim, Source& src, json* query_out = nullptr);
 
 /// Aggregate over many cases of one claim.

@@ -5,7 +5,8 @@
 // accepted on input. JSON numbers with a fraction or an exponent are refused:
 // a JSON reader may already have rounded them. Output is always a string in
 // lowest terms ("p/q", or "p" when q = 1). Every rejected value throws
-// dexrot::InputError whose message names the offending field.
+// dexrot::io::InputError whose message names the offending field (a core
+// precondition error becomes the InputError of its protocol code).
 //
 // The templates run on any exact backend (dexrot::Rational, dexrot::CppRational).
 #pragma once
@@ -13,6 +14,7 @@
 #include "dexrot/field.hpp"
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
+#include "dexrot/io/errors.hpp"
 #include "dexrot/polygon.hpp"
 #include "dexrot/vec2.hpp"
 
@@ -33,9 +35,6 @@ class SmallRational;
 }
 
 namespace dexrot::io {
-
-/// Upper bound on the vertices of an input polygon (larger: too_large).
-inline constexpr std::size_t max_polygon_vertices = 10000;
 
 // ---- non-template helpers (json_io.cpp) ----
 
@@ -74,13 +73,16 @@ std::string member_path(std::string_view object_field, std::string_view member);
 // ---- from JSON ----
 
 /// A rational: a JSON string in the grammar of dexrot::parse_rational (decimal
-/// digits only: leading zeros are not octal), or a
+/// digits only: leading zeros are not octal) of at most max_rational_chars
+/// characters (else too_large), or a
 /// JSON integer. Floats, booleans, null, arrays and objects: InputError(parse).
 template <class FT>
 FT rational_from_json(const nlohmann::json& value, std::string_view field) {
   if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
     try {
-      return parse_rational<FT>(value.get_ref<const std::string&>());
+      check_rational_chars(text);
+      return with_input_errors([&] { return parse_rational<FT>(text); });
     } catch (const InputError& e) {
       throw in_field(field, e);
     }
@@ -123,8 +125,8 @@ ConvexPolygon<FT> polygon_from_json(const nlohmann::json& value, std::string_vie
   for (std::size_t a = 0; a < value.size(); ++a) vertices.push_back(point_from_json<FT>(value[a], element_path(field, a)));
   try {
     return ConvexPolygon<FT>(std::move(vertices));
-  } catch (const InputError& e) {
-    throw in_field(field, e);
+  } catch (const PreconditionError& e) {
+    throw in_field(field, InputError(e));
   }
 }
 
@@ -218,14 +220,15 @@ Grip<FT> grip_from_query(const nlohmann::json& query) {
   Point2<FT> P = point_field<FT>(query, "P"), Q = point_field<FT>(query, "Q");
   try {
     return Grip<FT>(poly, i, j, std::move(P), std::move(Q));
-  } catch (const InputError& e) {
-    if (e.code() != ErrorCode::not_on_edge) throw;
+  } catch (const PreconditionError& e) {
+    if (e.violation() != Violation::not_on_edge) throw InputError(e);
     auto edge = [&](long long e) {  // indices are valid once not_on_edge is reported
       auto a = static_cast<std::size_t>(e);
       return "e_" + std::to_string(e) + " runs from " + point_text(poly.vertex(a)) + " to " +
              point_text(poly.vertex(a + 1));
     };
-    throw InputError(e.code(), std::string(e.what()) + " at the reference pose (" + edge(i) + ", " + edge(j) + ")");
+    throw InputError(ErrorCode::not_on_edge,
+                     std::string(e.what()) + " at the reference pose (" + edge(i) + ", " + edge(j) + ")");
   }
 }
 
@@ -330,7 +333,7 @@ PointContact<FT> edge_contact(const nlohmann::json& c, const std::string& path, 
   const std::string edge_path = member_path(path, "edge");
   if (!poly) throw_parse(edge_path, "an edge contact needs the query field \"polygon\"");
   long long e = index_from_json(require_member(c, path, "edge"), edge_path);
-  poly->check_index(e, edge_path.c_str());
+  with_input_errors([&] { poly->check_index(e, edge_path.c_str()); });
   Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
   auto edge = static_cast<std::size_t>(e);
   if (!poly->on_edge(edge, point))
@@ -362,11 +365,6 @@ PointContact<FT> contact_from_json(const nlohmann::json& c, const std::string& p
   return by_edge ? edge_contact<FT>(c, path, poly) : raw_contact<FT>(c, path);
 }
 
-
-/// At most this many contacts in one query. The exact force-closure test costs
-/// O(k^3) big-number products: 16 contacts of 500-digit values take about 0.7 s
-/// with mpq and 40 s with the cpp backend; 32 take 9 s with mpq.
-inline constexpr std::size_t max_contacts = 16;
 
 /// The query's "contacts": edge contacts (need `poly`) or raw contacts.
 /// Codes: parse, too_large (> max_contacts), bad_index, not_on_edge, degenerate.

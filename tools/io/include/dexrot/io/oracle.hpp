@@ -8,6 +8,8 @@
 // Protocol reference: tools/io/ORACLE.md.
 #pragma once
 
+#include "dexrot/io/errors.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -20,18 +22,15 @@
 
 namespace dexrot::io {
 
-/// Lines longer than this many bytes (without the newline) get too_large.
-inline constexpr std::size_t max_line_bytes = std::size_t(1) << 20;
-/// Deeper nesting of JSON arrays/objects in one line gets too_large.
-inline constexpr std::size_t max_json_depth = 64;
-
-/// The error code of a caught exception that is not an InputError: a bug.
+/// The error code of a caught exception that is neither an InputError nor a
+/// core PreconditionError: a bug.
 inline constexpr std::string_view internal_code = "internal";
 
 // ---- the op registry ----
 
 /// Computes the out fields of one op from the whole query object. Reports bad
-/// input by throwing dexrot::InputError; must return a JSON object ("op" and
+/// input by throwing dexrot::io::InputError, or a core PreconditionError
+/// (answered with its protocol_code); must return a JSON object ("op" and
 /// "id" are added by the caller). Any other exception is reported as internal.
 using Handler = std::function<nlohmann::json(const nlohmann::json& query)>;
 
@@ -74,7 +73,7 @@ std::string answer_line(std::string_view line);
 /// JSON recurse once per level.
 std::size_t json_nesting_depth(std::string_view text);
 
-/// Throws dexrot::InputError(too_large) when json_nesting_depth(text) exceeds
+/// Throws dexrot::io::InputError(too_large) when json_nesting_depth(text) exceeds
 /// max_json_depth (the oracle's check and message; `dexrot draw` applies it too).
 void check_json_depth(std::string_view text);
 
@@ -129,7 +128,7 @@ nlohmann::json error_answer(std::string_view code, std::string_view message,
 std::string error_code_of(const nlohmann::json& answer);
 
 /// True iff the answer reports an internal error (an exception other than
-/// dexrot::InputError: a bug the fuzzers should report).
+/// InputError and PreconditionError: a bug the fuzzers should report).
 bool is_internal_error(const nlohmann::json& answer);
 
 }  // namespace dexrot::io
