@@ -3,10 +3,10 @@
 # robust-rotation decision (root spans, interval sets, step maps, SPEC 2d),
 # the fast exact field SmallRational with its filtered orientation, and the
 # outward steps of that filter's intervals (interval_filter_test, the one test
-# file of core/ with floating point).
+# file of core/ with floating point), and the core's preconditions (errors.hpp).
 include(GoogleTest)
 
-foreach(name events_test regions_test survival_test friction_test small_rational_test interval_filter_test)
+foreach(name events_test regions_test survival_test friction_test small_rational_test interval_filter_test errors_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)

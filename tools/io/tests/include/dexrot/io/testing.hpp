@@ -51,7 +51,7 @@ inline Rational r(const char* text) { return parse_rational<Rational>(text); }
 /// A rational of an answer ("p/q") or of a query (also a JSON integer).
 inline Rational q(const json& v) {
   if (v.is_number_integer()) return Rational(v.get<long long>());
-  return parse_rational<Rational>(v.get<std::string>(), std::size_t(-1));  // answers may exceed the input limit
+  return parse_rational<Rational>(v.get<std::string>());  // answers may exceed the input limit: the core has none
 }
 /// A point [x, y] of an answer or a query.
 inline V pt(const json& v) { return {q(v.at(0)), q(v.at(1))}; }
