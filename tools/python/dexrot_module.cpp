@@ -116,6 +116,22 @@ py::object to_python(const json& v, const py::object& fraction, bool top = false
   }
 }
 
+/// The query's "id" and "op" alone (each only when it converts: an id nested
+/// too deep is left out), for the answer to a query that is too deep.
+json id_and_op(const py::object& q, const py::handle& fraction) {
+  json out = json::object();
+  if (!py::isinstance<py::dict>(q)) return out;
+  py::dict d = q.cast<py::dict>();
+  for (const char* key : {"id", "op"}) {
+    if (!d.contains(key)) continue;
+    try {
+      out[key] = to_json(d[key], fraction, 1);
+    } catch (const dexrot::io::InputError&) {
+    }
+  }
+  return out;
+}
+
 py::object query(const py::object& q, bool fractions) {
   py::object fraction = py::module_::import("fractions").attr("Fraction");
   json answer;
@@ -123,8 +139,8 @@ py::object query(const py::object& q, bool fractions) {
     json in = to_json(q, fraction);
     py::gil_scoped_release release;
     answer = dexrot::io::answer(in);
-  } catch (const dexrot::io::InputError& e) {  // nested too deep: the oracle's line answer
-    answer = dexrot::io::error_answer(dexrot::io::code_name(e.code()), e.what());
+  } catch (const dexrot::io::InputError& e) {  // nested too deep: the oracle's answer, with the query's id and op
+    answer = dexrot::io::error_answer(dexrot::io::code_name(e.code()), e.what(), id_and_op(q, fraction));
   }
   return to_python(answer, fractions ? fraction : py::none(), true);
 }

@@ -78,6 +78,10 @@ def test_errors_come_back_as_the_oracle_error_dict():
     for _ in range(100):
         deep = [deep]
     assert dexrot.query({"op": "ops", "id": deep})["error"]["code"] == "too_large"
+    # The oracle's answer to a query too deep carries its id and op (as every error answer does).
+    too_deep = dexrot.query({"op": "motion", "id": 7, "t": deep})
+    assert too_deep["error"]["code"] == "too_large" and too_deep["id"] == 7 and too_deep["op"] == "motion"
+    assert "id" not in dexrot.query({"op": "ops", "id": deep})  # the id itself too deep: left out
     with pytest.raises(TypeError):
         dexrot.query({"op": "motion", "t": object()})
     with pytest.raises(TypeError):
