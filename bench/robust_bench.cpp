@@ -64,7 +64,7 @@ Vec2<FT> normal_of(const FT& t) { return {FT(1) - t * t, FT(2) * t}; }
 /// Every consecutive normal gap (with the wrap-around) strictly between 0 and pi.
 void check_gaps(const std::vector<FT>& t) {
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (sign_of(cross(normal_of(t[k]), normal_of(t[(k + 1) % t.size()]))) <= 0)
+    if (sign_of(cross(normal_of(t[k]), normal_of(t[(k + 1) % t.size()]))) != Sign::positive)
       throw std::logic_error("robust_bench: a normal gap is not below pi");
 }
 
@@ -135,10 +135,11 @@ ConvexPolygon<FT> rounded_triangle(int n, const std::array<Point2<FT>, 3>& T, co
   } else if (m >= 3) {
     for (const auto& d : tangential_edges(m)) e.push_back(eps * d);
   }
-  std::stable_sort(e.begin(), e.end(), [](const Vec2<FT>& a, const Vec2<FT>& b) { return compare_arg(a, b) < 0; });
+  std::stable_sort(e.begin(), e.end(),
+                   [](const Vec2<FT>& a, const Vec2<FT>& b) { return compare_arg(a, b) == Comparison::smaller; });
   std::vector<Vec2<FT>> f;
   auto same_direction = [](const Vec2<FT>& a, const Vec2<FT>& b) {
-    return sign_of(cross(a, b)) == 0 && sign_of(dot(a, b)) > 0;
+    return sign_of(cross(a, b)) == Sign::zero && sign_of(dot(a, b)) == Sign::positive;
   };
   for (const auto& d : e) {
     if (!f.empty() && same_direction(f.back(), d))

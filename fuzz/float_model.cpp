@@ -100,14 +100,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::vector<DEvent> devents(const json& q) {
   Grip<double> g = dgrip(q);
   const ConvexPolygon<double>& poly = g.polygon();
-  const int sigma = q.at("sense") == "ccw" ? 1 : -1;
+  const Sign sigma = q.at("sense") == "ccw" ? Sign::positive : Sign::negative;
   ContactForms<double> forms = contact_forms(g, edge_index(q, "k"));
   std::vector<DEvent> out;
   // blocked_candidate: z = (Q - P) * conj(n), t = (|z| - z.x) / z.y.
   auto blocked = [&](const char* name, DV n) {
     DV PQ = g.Q() - g.P();
     DV z{dot(PQ, n), cross(n, PQ)};
-    if (z.y == 0) return out.push_back({name, sigma * kInf});
+    if (z.y == 0) return out.push_back({name, to_int(sigma) * kInf});
     if (sign_of(z.y) != sigma) z = -z;
     out.push_back({name, (std::sqrt(z.x * z.x + z.y * z.y) - z.x) / z.y});
   };
@@ -115,8 +115,8 @@ std::vector<DEvent> devents(const json& q) {
   blocked("blocked_i", poly.outward_normal(g.j()));
   const std::pair<const TrigForm<double>*, const char*> contacts[] = {
       {&forms.s_P, "leaves_P"}, {&forms.s_Q, "leaves_Q"}, {&forms.s_M, "leaves_R"}};
-  auto side_after = [&](int d1, int d2) { return detail::side_after(d1, d2, sigma); };
-  auto along = [&](double a, double b) { return sigma > 0 ? a < b : b < a; };
+  auto side_after = [&](Sign d1, Sign d2) { return detail::side_after(d1, d2, sigma); };
+  auto along = [&](double a, double b) { return sigma == Sign::positive ? a < b : b < a; };
   // leave_candidate, with quadratic_roots in double.
   for (const auto& [f, name] : contacts) {
     std::optional<double> best;
@@ -124,31 +124,31 @@ std::vector<DEvent> devents(const json& q) {
       if (!best || along(t, *best)) best = t;
     };
     for (int K = 0; K <= 1; ++K) {
-      const int outward = K == 0 ? -1 : 1;
+      const Sign outward = K == 0 ? Sign::negative : Sign::positive;
       double a = f->alpha - f->beta - K, b = 2 * f->gamma, c = f->alpha + f->beta - K;
-      int d2 = sign_of(f->alpha - K);
-      if (sign_of(c) == 0 && side_after(sign_of(f->gamma), d2) == outward) {
+      Sign d2 = sign_of(f->alpha - K);
+      if (sign_of(c) == Sign::zero && side_after(sign_of(f->gamma), d2) == outward) {
         offer(0);
         continue;
       }
-      std::vector<std::pair<double, int>> roots;  // value, slope sign
-      if (sign_of(a) == 0) {
-        if (sign_of(b) != 0) roots.push_back({-c / b, sign_of(b)});
+      std::vector<std::pair<double, Sign>> roots;  // value, slope sign
+      if (sign_of(a) == Sign::zero) {
+        if (sign_of(b) != Sign::zero) roots.push_back({-c / b, sign_of(b)});
       } else {
         double disc = b * b - 4 * a * c;
         if (disc == 0) {
-          roots.push_back({-b / (2 * a), 0});
+          roots.push_back({-b / (2 * a), Sign::zero});
         } else if (disc > 0) {
           double h = 1 / (2 * a), centre = -b / (2 * a), sq = std::sqrt(disc);
-          roots.push_back({centre - h * sq, -1});
-          roots.push_back({centre + h * sq, +1});
+          roots.push_back({centre - h * sq, Sign::negative});
+          roots.push_back({centre + h * sq, Sign::positive});
         }
       }
       for (const auto& [t, slope] : roots) {
         if (sign_of(t) != sigma) continue;
         if (side_after(slope, d2) == outward) offer(t);
       }
-      if (sign_of(a) == 0 && side_after(-sign_of(f->gamma), d2) == outward) offer(sigma * kInf);
+      if (sign_of(a) == Sign::zero && side_after(-sign_of(f->gamma), d2) == outward) offer(to_int(sigma) * kInf);
     }
     if (best) out.push_back({name, *best});
   }
@@ -176,7 +176,7 @@ double error_of(double d, const Q& e) {
 double error_of(DV d, const Pt& e) { return std::max(error_of(d.x, e.x), error_of(d.y, e.y)); }
 
 double approx(const ExtendedSurd<Q>& t) {
-  if (t.is_infinite()) return t.sign() * kInf;
+  if (t.is_infinite()) return to_int(t.sign()) * kInf;
   const Surd<Q>& s = t.value;
   return s.rational_part().convert_to<double>() +
          s.coefficient().convert_to<double>() * std::sqrt(s.radicand().convert_to<double>());
@@ -189,7 +189,9 @@ std::string candidate_name(const EventCandidate<Q>& c) {
   return std::string(event_name(c.kind));
 }
 
-std::string sense_word(int sign) { return sign > 0 ? "ccw" : sign < 0 ? "cw" : "rest"; }
+std::string sense_word(Sign sign) {
+  return sign == Sign::positive ? "ccw" : sign == Sign::negative ? "cw" : "rest";
+}
 
 /// The oracle's answer to q (never throws).
 json oracle_answer(const json& q) { return io::answer(q); }

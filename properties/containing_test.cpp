@@ -163,9 +163,9 @@ bool brute_contains(const ConvexPolygon<Q>& p, std::size_t a, std::size_t b, std
   if (p.edges_parallel(a, b) || p.edges_parallel(b, c) || p.edges_parallel(c, a)) return false;
   std::array<Pt, 3> t{intersect(p.edge_line(a), p.edge_line(b)), intersect(p.edge_line(b), p.edge_line(c)),
                       intersect(p.edge_line(c), p.edge_line(a))};
-  int o = orientation(t[0], t[1], t[2]);
-  if (o == 0) return false;  // concurrent lines
-  if (o < 0) std::swap(t[1], t[2]);
+  Orientation o = orientation(t[0], t[1], t[2]);
+  if (o == Orientation::collinear) return false;  // concurrent lines
+  if (o == Orientation::right_turn) std::swap(t[1], t[2]);
   for (const auto& v : p.vertices())
     if (!triangle_contains(t, v)) return false;
   return true;
@@ -193,13 +193,14 @@ TEST(ContainingProps, SoundCompleteAndMinimal) {
       RC_ASSERT(x.edges[0] < x.edges[1]);
       RC_ASSERT(x.edges[1] < x.edges[2]);
       RC_ASSERT(x.edges[2] < n);
-      RC_ASSERT(sign_of(x.area2) > 0);
+      RC_ASSERT(sign_of(x.area2) == Sign::positive);
       RC_ASSERT(x.area2 == cross(x.vertices[1] - x.vertices[0], x.vertices[2] - x.vertices[0]));
       for (const auto& v : p.vertices()) RC_ASSERT(triangle_contains(x.vertices, v));
       for (int s = 0; s < 3; ++s) {
         // vertex s lies on the lines of edges s and s+1 of the triple
-        RC_ASSERT(sign_of(cross(p.direction(x.edges[s]), x.vertices[s] - p.vertex(x.edges[s]))) == 0);
-        RC_ASSERT(sign_of(cross(p.direction(x.edges[(s + 1) % 3]), x.vertices[s] - p.vertex(x.edges[(s + 1) % 3]))) == 0);
+        RC_ASSERT(sign_of(cross(p.direction(x.edges[s]), x.vertices[s] - p.vertex(x.edges[s]))) == Sign::zero);
+        RC_ASSERT(sign_of(cross(p.direction(x.edges[(s + 1) % 3]), x.vertices[s] - p.vertex(x.edges[(s + 1) % 3]))) ==
+                  Sign::zero);
       }
       listed[x.edges] = k;
     }

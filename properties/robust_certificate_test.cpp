@@ -61,7 +61,8 @@ std::size_t longest_by_paths(const StepGraph<C>& g, std::size_t cap) {
           dfs(g.target(li), then(to_here, L.map), next, depth + 1);
         }
       };
-  for (std::size_t a = 0; a < g.nodes().size(); ++a) dfs(a, Isometry<C>{1, {}}, g.nodes()[a].W0.parts.front(), 0);
+  for (std::size_t a = 0; a < g.nodes().size(); ++a)
+    dfs(a, Isometry<C>{Sign::positive, {}}, g.nodes()[a].W0.parts.front(), 0);
   return best;
 }
 
@@ -108,8 +109,9 @@ TEST(RobustCertificates, EveryTheoremEntryRecheckedFromScratch) {
       Point2<C> V = poly.edge_point(start.t.j, *s), W = foot(V, poly.edge_line(start.t.k));
       AngleValue<C> request = AngleValue<C>::zero();
       request.turns = 1000;
-      const int sense = g.links()[lc->links.front()].rotation.sense;
-      GaitResult<C> run = run_gait(poly, seq, V, W, sense > 0 ? request : -request, GaitMode::robust, lc->links.size());
+      const Sign sense = g.links()[lc->links.front()].rotation.sense;
+      GaitResult<C> run =
+          run_gait(poly, seq, V, W, sense == Sign::positive ? request : -request, GaitMode::robust, lc->links.size());
       ASSERT_EQ(run.steps.size(), lc->links.size()) << run.reason;
       for (const auto& st : run.steps) EXPECT_TRUE(reaches(st.event, EventKind::blocked_j)) << run.reason;
       // From the chain's end every next step fails in the simulation.
@@ -139,7 +141,7 @@ TEST(RobustCertificates, EveryTheoremEntryRecheckedFromScratch) {
       const json& cert = answer.at("certificate");
       const json& cycle = cert.at("cycle");
       IntervalOps<C> ops(g.basis());
-      Isometry<C> lap{1, {}};
+      Isometry<C> lap{Sign::positive, {}};
       Interval<C> dom = Interval<C>::everything();
       for (std::size_t a = 0; a + 1 < cycle.size(); ++a) {
         const StepLink<C>* L = link_between(g, cycle[a], cycle[a + 1]);
@@ -150,11 +152,11 @@ TEST(RobustCertificates, EveryTheoremEntryRecheckedFromScratch) {
       EXPECT_EQ(cycle.front(), cycle.back());
       EXPECT_EQ(io::interval_text(dom, g.basis()), cert.at("domain").get<std::string>());
       // The invariant interval: inside the domain and mapped onto itself.
-      Interval<C> J = lap.slope > 0 ? dom : ops.intersect(dom, ops.image(dom, lap));
+      Interval<C> J = lap.slope == Sign::positive ? dom : ops.intersect(dom, ops.image(dom, lap));
       EXPECT_EQ(io::interval_text(J, g.basis()), cert.at("invariant").get<std::string>());
       EXPECT_TRUE(ops.has_length(J));
       EXPECT_EQ(ops.image(J, lap), J);
-      EXPECT_TRUE(lap.slope < 0 || lap.offset.is_zero());
+      EXPECT_TRUE(lap.slope == Sign::negative || lap.offset.is_zero());
     }
   }
   std::cout << "[ robust   ] " << entries << " theorem entries: " << not_robust << " not robust (" << simulated

@@ -121,20 +121,22 @@ TYPED_TEST(SurdTest, SignAndCompareKnownValues) {
   Surd<FT> sqrt2(q<FT>(0), q<FT>(1), q<FT>(2));
   EXPECT_LT(Surd<FT>(q<FT>(7, 5)), sqrt2);
   EXPECT_LT(sqrt2, Surd<FT>(q<FT>(3, 2)));
-  EXPECT_EQ(Surd<FT>(q<FT>(-7, 5), q<FT>(1), q<FT>(2)).sign(), 1);
-  EXPECT_EQ(Surd<FT>(q<FT>(3, 2), q<FT>(-1), q<FT>(2)).sign(), 1);
-  EXPECT_EQ(Surd<FT>(q<FT>(-3, 2), q<FT>(1), q<FT>(2)).sign(), -1);
+  EXPECT_EQ(Surd<FT>(q<FT>(-7, 5), q<FT>(1), q<FT>(2)).sign(), Sign::positive);
+  EXPECT_EQ(Surd<FT>(q<FT>(3, 2), q<FT>(-1), q<FT>(2)).sign(), Sign::positive);
+  EXPECT_EQ(Surd<FT>(q<FT>(-3, 2), q<FT>(1), q<FT>(2)).sign(), Sign::negative);
   // different radicands: 1 + sqrt 2 = 2.414.. < sqrt 6 = 2.449..
   Surd<FT> a(q<FT>(1), q<FT>(1), q<FT>(2)), b(q<FT>(0), q<FT>(1), q<FT>(6));
-  EXPECT_EQ(compare(a, b), -1);
-  EXPECT_EQ(compare(b, a), 1);
+  EXPECT_EQ(compare(a, b), Comparison::smaller);
+  EXPECT_EQ(compare(b, a), Comparison::larger);
   // 3 - sqrt 2 = 1.5857.. > sqrt(5/2) = 1.5811..
   Surd<FT> c(q<FT>(3), q<FT>(-1), q<FT>(2)), d(q<FT>(0), q<FT>(1), q<FT>(5, 2));
-  EXPECT_EQ(compare(c, d), 1);
+  EXPECT_EQ(compare(c, d), Comparison::larger);
   // equal values written with different radicands: -1 + sqrt(8)/2 == -1 + sqrt 2
-  EXPECT_EQ(compare(Surd<FT>(q<FT>(-1), q<FT>(1, 2), q<FT>(8)), Surd<FT>(q<FT>(-1), q<FT>(1), q<FT>(2))), 0);
+  EXPECT_EQ(compare(Surd<FT>(q<FT>(-1), q<FT>(1, 2), q<FT>(8)), Surd<FT>(q<FT>(-1), q<FT>(1), q<FT>(2))),
+            Comparison::equal);
   // opposite-sign parts that cancel exactly across radicands: sqrt(18) - 3 sqrt(2) = 0 vs 0
-  EXPECT_EQ(compare(Surd<FT>(q<FT>(0), q<FT>(1), q<FT>(18)), Surd<FT>(q<FT>(0), q<FT>(3), q<FT>(2))), 0);
+  EXPECT_EQ(compare(Surd<FT>(q<FT>(0), q<FT>(1), q<FT>(18)), Surd<FT>(q<FT>(0), q<FT>(3), q<FT>(2))),
+            Comparison::equal);
 }
 
 TYPED_TEST(SurdTest, CompareAgreesWithRationalBrackets) {
@@ -145,9 +147,11 @@ TYPED_TEST(SurdTest, CompareAgreesWithRationalBrackets) {
   int decided = 0;
   for (int trial = 0; trial < 400; ++trial) {
     Surd<FT> x = rnd(), y = rnd();
-    int c = compare(x, y);
+    Comparison c = compare(x, y);
     EXPECT_EQ(compare(y, x), -c);
-    EXPECT_EQ(compare(x - Surd<FT>(x.rational_part()), Surd<FT>(0)), x.coefficient() == 0 ? 0 : (x.coefficient() > 0 ? 1 : -1));
+    EXPECT_EQ(compare(x - Surd<FT>(x.rational_part()), Surd<FT>(0)),
+              x.coefficient() == 0 ? Comparison::equal
+                                   : (x.coefficient() > 0 ? Comparison::larger : Comparison::smaller));
     // Shrink rational brackets until they separate (or give up: a tie).
     for (int e = 4; e <= 120; e += 4) {
       auto [xl, xh] = bracket(x, pow2_inverse<FT>(e));
@@ -155,17 +159,17 @@ TYPED_TEST(SurdTest, CompareAgreesWithRationalBrackets) {
       ASSERT_LE(xl, xh);
       ASSERT_LE(FT(xh - xl), pow2_inverse<FT>(e));
       if (xh < yl) {
-        EXPECT_EQ(c, -1) << x << " vs " << y;
+        EXPECT_EQ(c, Comparison::smaller) << x << " vs " << y;
         ++decided;
         break;
       }
       if (yh < xl) {
-        EXPECT_EQ(c, 1) << x << " vs " << y;
+        EXPECT_EQ(c, Comparison::larger) << x << " vs " << y;
         ++decided;
         break;
       }
       if (e == 120) {
-        EXPECT_EQ(c, 0) << x << " vs " << y;
+        EXPECT_EQ(c, Comparison::equal) << x << " vs " << y;
       }
     }
   }
@@ -196,7 +200,7 @@ TYPED_TEST(SurdTest, QuadraticRoots) {
   QuadraticRoots<FT> dbl = quadratic_roots(q<FT>(4), q<FT>(-4), q<FT>(1));
   ASSERT_EQ(dbl.roots.size(), 1u);
   EXPECT_EQ(dbl.roots[0].multiplicity, 2);
-  EXPECT_EQ(dbl.roots[0].slope, 0);
+  EXPECT_EQ(dbl.roots[0].slope, Sign::zero);
   EXPECT_EQ(dbl.roots[0].value, Surd<FT>(q<FT>(1, 2)));
   EXPECT_TRUE(quadratic_roots(q<FT>(0), q<FT>(0), q<FT>(0)).identically_zero);
   QuadraticRoots<FT> two = quadratic_roots(q<FT>(1), q<FT>(-3), q<FT>(2));
@@ -214,8 +218,8 @@ TYPED_TEST(SurdTest, ExtendedOrder) {
   EXPECT_LT(big, E::plus_infinity());
   EXPECT_EQ(E::plus_infinity(), E::plus_infinity());
   EXPECT_EQ(-E::plus_infinity(), E::minus_infinity());
-  EXPECT_EQ(compare(-s2, E(Surd<FT>(q<FT>(0), q<FT>(-1), q<FT>(2)))), 0);
-  EXPECT_EQ(E::minus_infinity().sign(), -1);
+  EXPECT_EQ(compare(-s2, E(Surd<FT>(q<FT>(0), q<FT>(-1), q<FT>(2)))), Comparison::equal);
+  EXPECT_EQ(E::minus_infinity().sign(), Sign::negative);
 }
 
 // ----------------------------------------------- random grip configurations --
@@ -279,7 +283,7 @@ std::array<FT, 3> core_params(const Grip<FT>& g, std::size_t k, const FT& t) {
 
 /// sign of det(R n, Q - P) at a rational t: zero iff the blocked condition holds.
 template <class FT>
-int blocked_sign(const Grip<FT>& g, std::size_t edge, const FT& t) {
+Sign blocked_sign(const Grip<FT>& g, std::size_t edge, const FT& t) {
   Rotation<FT> R = rotation_from_half_tangent(t);
   return sign_of(cross(R.apply(g.polygon().outward_normal(edge)), g.Q() - g.P()));
 }
@@ -325,7 +329,7 @@ TYPED_TEST(EventsTest, CandidatesSatisfyTheirConditionExactly) {
     ContactForms<FT> f = contact_forms(g, c.k);
     const TrigForm<FT>* form[3] = {&f.s_P, &f.s_Q, &f.s_M};
     for (Sense sense : {Sense::ccw, Sense::cw}) {
-      const int sigma = sense_sign(sense);
+      const Sign sigma = sense_sign(sense);
       for (const auto& ev : all_candidate_events(g, c.k, sense)) {
         // in the motion's half turn: t in [0, +inf] (ccw) or [-inf, 0] (cw)
         EXPECT_NE(ev.t.sign(), -sigma);
@@ -382,7 +386,7 @@ TYPED_TEST(EventsTest, FirstEventAgreesWithExactScan) {
   for (const auto& c : random_configs<FT>(80, 3)) {
     Grip<FT> g = c.grip();
     for (Sense sense : {Sense::ccw, Sense::cw}) {
-      const int sigma = sense_sign(sense);
+      const Sign sigma = sense_sign(sense);
       TrackingEvent<FT> ev = first_event(g, c.k, sense);
       ++kinds[static_cast<int>(ev.kind)];
       ASSERT_FALSE(ev.events.empty());
@@ -390,19 +394,20 @@ TYPED_TEST(EventsTest, FirstEventAgreesWithExactScan) {
       EXPECT_EQ(ev.kind == EventKind::tie, ev.events.size() > 1);
       for (const auto& e : ev.events) EXPECT_EQ(e.t, ev.t);
       // every other candidate comes strictly later
-      for (const auto& other : all_candidate_events(g, c.k, sense)) EXPECT_GE(compare_along(other.t, ev.t, sense), 0);
+      for (const auto& other : all_candidate_events(g, c.k, sense))
+        EXPECT_NE(compare_along(other.t, ev.t, sense), Comparison::smaller);
       FT before, after;
       if (ev.at_start) {
         ++starts;
         for (const auto& e : ev.events) EXPECT_EQ(e.kind, EventKind::leaves);
-        after = sigma * width;
+        after = to_int(sigma) * width;
       } else {
         ASSERT_EQ(ev.t.sign(), sigma);
         auto [lo, hi] = bracket(ev.t.value, width);
         before = sense == Sense::ccw ? FT(lo - width) : FT(hi + width);
         after = sense == Sense::ccw ? FT(hi + width) : FT(lo - width);
         ASSERT_EQ(sign_of(before), sigma);
-        int bj = blocked_sign(g, c.i, before), bi = blocked_sign(g, c.j, before);
+        Sign bj = blocked_sign(g, c.i, before), bi = blocked_sign(g, c.j, before);
         for (int m = 1; m <= 16; ++m) {
           FT t = before * m / 16;
           auto s = core_params(g, c.k, t);
@@ -412,8 +417,8 @@ TYPED_TEST(EventsTest, FirstEventAgreesWithExactScan) {
           }
           EXPECT_EQ(blocked_sign(g, c.i, t), bj);
           EXPECT_EQ(blocked_sign(g, c.j, t), bi);
-          EXPECT_NE(bj, 0);
-          EXPECT_NE(bi, 0);
+          EXPECT_NE(bj, Sign::zero);
+          EXPECT_NE(bi, Sign::zero);
         }
         for (const auto& e : ev.events) {
           if (e.kind == EventKind::blocked_j) {
@@ -451,17 +456,17 @@ TYPED_TEST(EventsTest, EveryLeaveCandidateIsAnExit) {
   for (const auto& c : random_configs<FT>(80, 4)) {
     Grip<FT> g = c.grip();
     for (Sense sense : {Sense::ccw, Sense::cw}) {
-      const int sigma = sense_sign(sense);
+      const Sign sigma = sense_sign(sense);
       for (const auto& e : all_candidate_events(g, c.k, sense)) {
         if (e.kind != EventKind::leaves) continue;
         FT before, after;
         if (e.t.is_infinite()) {
           ++at_infinity;
-          before = sigma * huge;
-          after = -sigma * huge;
-        } else if (e.t.sign() == 0) {
+          before = to_int(sigma) * huge;
+          after = -to_int(sigma) * huge;
+        } else if (e.t.sign() == Sign::zero) {
           before = FT(0);
-          after = sigma * width;
+          after = to_int(sigma) * width;
         } else {
           auto [lo, hi] = bracket(e.t.value, width);
           before = sense == Sense::ccw ? FT(lo - width) : FT(hi + width);
@@ -653,7 +658,7 @@ TYPED_TEST(EventsTest, StartBlockedGivesBlockedAtPi) {
     EXPECT_TRUE(ev.start_blocked_j);
     EXPECT_FALSE(ev.start_blocked_i);
     EXPECT_TRUE(ev.t.is_finite());
-    EXPECT_LT(compare_along(ev.t, bj->t, sense), 0);
+    EXPECT_EQ(compare_along(ev.t, bj->t, sense), Comparison::smaller);
     EXPECT_NE(ev.kind, EventKind::blocked_j);
   }
 }
@@ -710,7 +715,7 @@ TYPED_TEST(EventsTest, StartAtVertexLeavesByFirstDerivative) {
   EXPECT_EQ(*cw.angle, AngleValue<FT>::zero());
   TrackingEvent<FT> ccw = first_event(g, 1, Sense::ccw);
   EXPECT_FALSE(ccw.at_start);
-  EXPECT_EQ(ccw.t.sign(), 1);
+  EXPECT_EQ(ccw.t.sign(), Sign::positive);
 }
 
 // Start at a vertex where s'(0) = 0: P = B = (4,0), Q = (4/5, 8/5) (PQ
@@ -739,7 +744,7 @@ TYPED_TEST(EventsTest, StartAtVertexSecondDerivativeInward) {
     }
     if (sense == Sense::ccw) {
       EXPECT_FALSE(ev.at_start);
-      EXPECT_EQ(ev.t.sign(), 1);
+      EXPECT_EQ(ev.t.sign(), Sign::positive);
     } else {
       EXPECT_TRUE(ev.at_start);
       EXPECT_EQ(ev.kind, EventKind::leaves);

@@ -37,14 +37,14 @@ void expect_switch(const std::vector<PointContact<FT>>& c, const CriticalFrictio
   m.refine_to(q<FT>(1, 1 << 20));
   const FT eps = q<FT>(1, 1 << 20);
   if (m.exact) {
-    if (sign_of(m.lo) > 0) EXPECT_FALSE(is_force_closure_shared(c, FT(m.lo - eps)));
+    if (sign_of(m.lo) == Sign::positive) EXPECT_FALSE(is_force_closure_shared(c, FT(m.lo - eps)));
     EXPECT_EQ(is_force_closure_shared(c, m.lo), r.force_closure_at_mu_star);
     EXPECT_TRUE(is_force_closure_shared(c, FT(m.lo + eps)));
   } else {
     EXPECT_FALSE(is_force_closure_shared(c, m.lo));
     EXPECT_TRUE(is_force_closure_shared(c, m.hi));
   }
-  if (sign_of(m.hi) > 0) EXPECT_FALSE(r.force_closure_at_mu_star);
+  if (sign_of(m.hi) == Sign::positive) EXPECT_FALSE(r.force_closure_at_mu_star);
 }
 
 TYPED_TEST(Friction, ConeEdgesAreRationalAndSymmetric) {
@@ -151,18 +151,18 @@ TYPED_TEST(Friction, AlgebraicCriticalCoefficientAndTheSignTestAtRoots) {
     for (std::size_t b = a + 1; b < w.size(); ++b)
       for (std::size_t d = b + 1; d < w.size(); ++d) {
         Poly<FT> p = det_polynomial(w[a], w[b], w[d]);
-        while (!p.empty() && sign_of(p[0]) == 0) p.erase(p.begin());
+        while (!p.empty() && sign_of(p[0]) == Sign::zero) p.erase(p.begin());
         if (degree(p) >= 1) isolate_roots(square_free(p), FT(0), r.upper, roots);
       }
   int irrational = 0, above = 0, below = 0;
   for (auto& root : roots) {
     RealRoot<FT> star = r.mu_star;
-    int cmp = compare(root, star);
+    Comparison cmp = compare(root, star);
     bool fc = force_closure_at_root(c, root);
-    EXPECT_EQ(fc, cmp > 0 || (cmp == 0 && r.force_closure_at_mu_star));
+    EXPECT_EQ(fc, cmp == Comparison::larger || (cmp == Comparison::equal && r.force_closure_at_mu_star));
     irrational += !root.exact;
-    above += cmp > 0;
-    below += cmp < 0;
+    above += cmp == Comparison::larger;
+    below += cmp == Comparison::smaller;
   }
   EXPECT_GT(irrational, 2);
   EXPECT_GT(above, 0);
@@ -192,11 +192,11 @@ TYPED_TEST(Friction, PolynomialGcdSturmAndRationalRoots) {
       EXPECT_LT(r.lo * r.lo, FT(2));
       EXPECT_GT(r.hi * r.hi, FT(2));
       RealRoot<FT> sqrt2{x2m2, FT(1), FT(2), false};
-      EXPECT_EQ(compare(r, sqrt2), 0);
-      EXPECT_EQ(sign_at(Poly<FT>{FT(-3), FT(2)}, sqrt2), -1);  // 2 sqrt2 - 3 < 0
-      EXPECT_EQ(sign_at(Poly<FT>{FT(-2), FT(0), FT(1)}, sqrt2), 0);
-      EXPECT_EQ(sign_at(Poly<FT>{FT(-1), FT(-1), FT(1)}, sqrt2), -1);  // 2 - sqrt2 - 1 < 0
-      EXPECT_EQ(sign_at(Poly<FT>{FT(-10), FT(-2), FT(5), FT(1)}, sqrt2), 0);  // (x^2 - 2)(x + 5)
+      EXPECT_EQ(compare(r, sqrt2), Comparison::equal);
+      EXPECT_EQ(sign_at(Poly<FT>{FT(-3), FT(2)}, sqrt2), Sign::negative);  // 2 sqrt2 - 3 < 0
+      EXPECT_EQ(sign_at(Poly<FT>{FT(-2), FT(0), FT(1)}, sqrt2), Sign::zero);
+      EXPECT_EQ(sign_at(Poly<FT>{FT(-1), FT(-1), FT(1)}, sqrt2), Sign::negative);  // 2 - sqrt2 - 1 < 0
+      EXPECT_EQ(sign_at(Poly<FT>{FT(-10), FT(-2), FT(5), FT(1)}, sqrt2), Sign::zero);  // (x^2 - 2)(x + 5)
     }
   }
   EXPECT_EQ(exact, 1);

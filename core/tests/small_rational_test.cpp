@@ -135,15 +135,17 @@ TEST(SmallRational, ParsesLikeMpq) {
 
 // ---- the filtered orientation ----
 
-int exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+Orientation exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
+                              const Point2<SmallRational>& c) {
   return orientation(Point2<Rational>{a.x.to_mpq(), a.y.to_mpq()}, Point2<Rational>{b.x.to_mpq(), b.y.to_mpq()},
                      Point2<Rational>{c.x.to_mpq(), c.y.to_mpq()});
 }
 Point2<SmallRational> P(const Rational& x, const Rational& y) { return {SmallRational(x), SmallRational(y)}; }
-int double_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+Orientation double_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
+                               const Point2<SmallRational>& c) {
   auto d = [](const SmallRational& v) { return v.to_mpq().convert_to<double>(); };
   double det = (d(b.x) - d(a.x)) * (d(c.y) - d(a.y)) - (d(b.y) - d(a.y)) * (d(c.x) - d(a.x));
-  return (det > 0) - (det < 0);
+  return sign_from_int((det > 0) - (det < 0));
 }
 
 TEST(FilteredOrientation, CollinearWithHugeAndTinyCoordinates) {
@@ -157,11 +159,11 @@ TEST(FilteredOrientation, CollinearWithHugeAndTinyCoordinates) {
     Rational dx = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 97) + 1), dy = mpq_of(pick_int(rng) >> (rng() % 40), (rng() % 89) + 1);
     Rational s = mpq_of(static_cast<std::int64_t>(rng() % 2001) - 1000, (rng() % 13) + 1);
     auto a = P(ax, ay), b = P(ax + dx, ay + dy), c = P(ax + s * dx, ay + s * dy);
-    ASSERT_EQ(orientation(a, b, c), 0) << a << b << c;
-    ASSERT_EQ(orientation(b, c, a), 0);
-    ASSERT_EQ(orientation(c, a, b), 0);
+    ASSERT_EQ(orientation(a, b, c), Orientation::collinear) << a << b << c;
+    ASSERT_EQ(orientation(b, c, a), Orientation::collinear);
+    ASSERT_EQ(orientation(c, a, b), Orientation::collinear);
     ++cases;
-    double_wrong += double_orientation(a, b, c) != 0;
+    double_wrong += double_orientation(a, b, c) != Orientation::collinear;
   }
   EXPECT_GT(double_wrong, cases / 10) << "the inputs should defeat plain double";
 }
@@ -179,7 +181,7 @@ TEST(FilteredOrientation, NearDegenerateWhereDoubleGetsTheSignWrong) {
     Rational eps = Rational(1) / Rational(std::int64_t(1) << (rng() % 62)) / Rational(1 + rng() % 1000);
     if (rng() % 2) eps = -eps;
     auto b = P(bx, by), c = P(s * bx + (round % 2 ? eps : Rational(0)), s * by + (round % 2 ? Rational(0) : eps));
-    int want = exact_orientation(a, b, c);
+    Orientation want = exact_orientation(a, b, c);
     ASSERT_NE(want, 0);
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
     ASSERT_EQ(orientation(c, a, b), want);
@@ -240,7 +242,7 @@ void expect_exact_near_the_top(std::int64_t top, std::uint64_t seed) {
     Rational off = round % 2 ? Rational(0) : mpq_of(rng() % 2 ? 1 : -1, dy);
     auto a = P(mpq_of(x0, dx), mpq_of(y0, dy)), b = P(mpq_of(x0 + kx, dx), mpq_of(y0 + ky, dy));
     auto c = P(mpq_of(x0 + s * kx, dx), mpq_of(y0 + s * ky, dy) + off);
-    int want = exact_orientation(a, b, c);
+    Orientation want = exact_orientation(a, b, c);
     if (round % 2) ASSERT_EQ(want, 0) << a << b << c;
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
     ASSERT_EQ(orientation(b, c, a), want) << a << b << c;
@@ -283,7 +285,7 @@ TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
   for (int round = 0; round < 50000; ++round) {
     auto pick = [&] { return v[rng() % v.size()]; };
     auto a = P(pick(), pick()), b = P(pick(), pick()), c = P(pick(), pick());
-    int want = exact_orientation(a, b, c);
+    Orientation want = exact_orientation(a, b, c);
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
     collinear += want == 0;
   }

@@ -142,7 +142,7 @@ TYPED_TEST(RootSpanTest, CanonicalZeroAndEquality) {
   Span<FT> x = r2 + r3 - r2 - r3;
   EXPECT_TRUE(x.is_zero());
   EXPECT_TRUE(x.coefficients().empty());
-  EXPECT_EQ(x.sign(b), 0);
+  EXPECT_EQ(x.sign(b), Sign::zero);
   EXPECT_EQ(x, Span<FT>());
   EXPECT_TRUE((r8 - q<FT>(2) * r2).is_zero());
   EXPECT_TRUE((q<FT>(3) * root(b, q<FT>(2, 9)) - r2).is_zero());
@@ -155,7 +155,7 @@ TYPED_TEST(RootSpanTest, CanonicalZeroAndEquality) {
   EXPECT_EQ(y, rat(q<FT>(5)));
   EXPECT_NE(r2, r3);
   EXPECT_NE(r2 + r3, r2);
-  EXPECT_EQ(compare(b, r8, q<FT>(2) * r2), 0);
+  EXPECT_EQ(compare(b, r8, q<FT>(2) * r2), Comparison::equal);
   EXPECT_EQ(y.coefficient(7), q<FT>(0));
 }
 
@@ -166,27 +166,27 @@ TYPED_TEST(RootSpanTest, ExactSignsOfMixedSums) {
   Span<FT> r2 = root(b, q<FT>(2)), r3 = root(b, q<FT>(3)), r5 = root(b, q<FT>(5)), r6 = root(b, q<FT>(6)),
            r10 = root(b, q<FT>(10)), r22 = root(b, q<FT>(22));
   // sqrt2 + sqrt3 - sqrt10 (3.146 - 3.162): (sqrt2 + sqrt3)^2 = 5 + 2 sqrt6 < 10 iff 24 < 25.
-  EXPECT_EQ((r2 + r3 - r10).sign(b), -1);
-  EXPECT_EQ((r10 - r2 - r3).sign(b), 1);
+  EXPECT_EQ((r2 + r3 - r10).sign(b), Sign::negative);
+  EXPECT_EQ((r10 - r2 - r3).sign(b), Sign::positive);
   // sqrt5 + sqrt6 - sqrt22 (-0.0049): 11 + 2 sqrt30 < 22 iff 120 < 121.
-  EXPECT_EQ((r5 + r6 - r22).sign(b), -1);
+  EXPECT_EQ((r5 + r6 - r22).sign(b), Sign::negative);
   // 1 + sqrt2 - sqrt5: 3 + 2 sqrt2 > 5 iff 8 > 4.
-  EXPECT_EQ((one + r2 - r5).sign(b), 1);
+  EXPECT_EQ((one + r2 - r5).sign(b), Sign::positive);
   // 1 + sqrt2 - sqrt3 - sqrt(1/2) = 1 + sqrt2/2 - sqrt3: (1 + sqrt2/2)^2 = 3/2 + sqrt2 < 3 iff 2 < 9/4.
   Span<FT> x = one + r2 - r3 - root(b, q<FT>(1, 2));
   EXPECT_EQ(x.coefficient(1), q<FT>(1, 2));
-  EXPECT_EQ(x.sign(b), -1);
+  EXPECT_EQ(x.sign(b), Sign::negative);
   // 99 - 70 sqrt2 > 0 (99^2 = 9801 = 2 * 70^2 + 1), value ~ 0.00505.
-  EXPECT_EQ((rat(q<FT>(99)) - q<FT>(70) * r2).sign(b), 1);
-  EXPECT_EQ((q<FT>(99) * r2 - q<FT>(70) * r2).sign(b), 1);  // one class: 29 sqrt2
-  EXPECT_EQ((q<FT>(70) * r2 - rat(q<FT>(99))).sign(b), -1);
+  EXPECT_EQ((rat(q<FT>(99)) - q<FT>(70) * r2).sign(b), Sign::positive);
+  EXPECT_EQ((q<FT>(99) * r2 - q<FT>(70) * r2).sign(b), Sign::positive);  // one class: 29 sqrt2
+  EXPECT_EQ((q<FT>(70) * r2 - rat(q<FT>(99))).sign(b), Sign::negative);
   // (sqrt10001 - sqrt10000) - 1/200 = 1/(sqrt10001 + 100) - 1/200 < 0 (~ -1.25e-7).
   Span<FT> r10001 = root(b, q<FT>(10001)), r10000 = root(b, q<FT>(10000));
   EXPECT_TRUE(r10000 == rat(q<FT>(100)));
-  EXPECT_EQ((r10001 - r10000 - rat(q<FT>(1, 200))).sign(b), -1);
-  EXPECT_EQ((r10001 - r10000 - rat(q<FT>(1, 201))).sign(b), 1);  // sqrt10001 + 100 < 201
-  EXPECT_EQ(compare(b, r10001, rat(q<FT>(100))), 1);
-  EXPECT_EQ(compare(b, rat(q<FT>(20001, 200)), r10001), 1);  // (100 + 1/200)^2 = 10001 + 1/40000
+  EXPECT_EQ((r10001 - r10000 - rat(q<FT>(1, 200))).sign(b), Sign::negative);
+  EXPECT_EQ((r10001 - r10000 - rat(q<FT>(1, 201))).sign(b), Sign::positive);  // sqrt10001 + 100 < 201
+  EXPECT_EQ(compare(b, r10001, rat(q<FT>(100))), Comparison::larger);
+  EXPECT_EQ(compare(b, rat(q<FT>(20001, 200)), r10001), Comparison::larger);  // (100 + 1/200)^2 = 10001 + 1/40000
 }
 
 TYPED_TEST(RootSpanTest, SignsBeyondTheFirstBracketPrecision) {
@@ -205,12 +205,12 @@ TYPED_TEST(RootSpanTest, SignsBeyondTheFirstBracketPrecision) {
     }
     ASSERT_EQ(a * a - FT(2) * c * c, FT(1));
     Span<FT> small = rat(a) - c * r2;  // 1/(a + b sqrt2) > 0
-    EXPECT_EQ(small.sign(b), 1) << k;
-    EXPECT_EQ((-small).sign(b), -1) << k;
+    EXPECT_EQ(small.sign(b), Sign::positive) << k;
+    EXPECT_EQ((-small).sign(b), Sign::negative) << k;
     // a + b sqrt2 < 2a, so small > 1/(2a).
-    EXPECT_EQ((small - rat(FT(FT(1) / (FT(2) * a)))).sign(b), 1) << k;
+    EXPECT_EQ((small - rat(FT(FT(1) / (FT(2) * a)))).sign(b), Sign::positive) << k;
     // b sqrt2 = sqrt(a^2 - 1) > a - 1, so a + b sqrt2 > 2a - 1 and small < 1/(2a - 1).
-    EXPECT_EQ((small - rat(FT(FT(1) / (FT(2) * a - FT(1))))).sign(b), -1) << k;
+    EXPECT_EQ((small - rat(FT(FT(1) / (FT(2) * a - FT(1))))).sign(b), Sign::negative) << k;
   }
 }
 
@@ -342,7 +342,7 @@ TYPED_TEST(IntervalSetTest, IsometriesMoveEndsWithTheirClosedness) {
   RootBasis<FT> b;
   Span<FT> r2 = root(b, q<FT>(2));
   SetOps<FT> ops(b);
-  Isometry<FT> refl{-1, rat(q<FT>(4))};  // x -> 4 - x
+  Isometry<FT> refl{Sign::negative, rat(q<FT>(4))};  // x -> 4 - x
   // [0, 1) -> (3, 4]: the lower end becomes open, the upper closed.
   Interval<FT> I = IntervalOps<FT>(b).image(iv<FT>(0, true, 1, false), refl);
   EXPECT_EQ(I, iv<FT>(3, false, 4, true));
@@ -355,15 +355,15 @@ TYPED_TEST(IntervalSetTest, IsometriesMoveEndsWithTheirClosedness) {
   EXPECT_EQ(h.hi.x, rat(q<FT>(3)));
   EXPECT_FALSE(h.hi.closed);
   // A translation keeps closedness.
-  Isometry<FT> tr{1, r2};
+  Isometry<FT> tr{Sign::positive, r2};
   EXPECT_EQ(text(ops.image(ops.single(iv<FT>(0, true, 1, false)), tr), b), "[sqrt(2), 1 + sqrt(2))");
   // Composition and inverse.
   Isometry<FT> f = then(refl, tr);  // x -> 4 - x + sqrt2
-  EXPECT_EQ(f.slope, -1);
+  EXPECT_EQ(f.slope, Sign::negative);
   EXPECT_EQ(f.offset, rat(q<FT>(4)) + r2);
   EXPECT_EQ(f(rat(q<FT>(1))), rat(q<FT>(3)) + r2);
-  EXPECT_EQ(then(f, f.inverse()), (Isometry<FT>{1, {}}));
-  EXPECT_EQ(then(tr, tr.inverse()), (Isometry<FT>{1, {}}));
+  EXPECT_EQ(then(f, f.inverse()), (Isometry<FT>{Sign::positive, {}}));
+  EXPECT_EQ(then(tr, tr.inverse()), (Isometry<FT>{Sign::positive, {}}));
   EXPECT_EQ(refl.inverse(), refl);
   EXPECT_EQ(tr.inverse().offset, -r2);
   Isometry<FT> g = then(tr, refl);  // x -> 4 - (x + sqrt2)
@@ -448,9 +448,9 @@ TYPED_TEST(SurvivalTest, RightTriangle345) {
   // Each link map, by hand.
   const auto& L0 = g.links()[g.nodes()[a].out.at(0)];
   EXPECT_EQ(L0.to, (EdgeTriple{1, 2, 0}));
-  EXPECT_EQ(L0.map, (Isometry<FT>{-1, rat(q<FT>(5))}));
+  EXPECT_EQ(L0.map, (Isometry<FT>{Sign::negative, rat(q<FT>(5))}));
   EXPECT_EQ(L0.X, Point2<FT>(FT(0), FT(4)));  // corner C
-  EXPECT_EQ(L0.rotation.sense, -1);
+  EXPECT_EQ(L0.rotation.sense, Sign::negative);
 
   ASSERT_TRUE(res.cycle.has_value());
   const auto& c = *res.cycle;
@@ -458,12 +458,12 @@ TYPED_TEST(SurvivalTest, RightTriangle345) {
   EXPECT_TRUE(c.positive_length);
   EXPECT_EQ(c.start, a);
   ASSERT_EQ(c.links.size(), 3u);
-  Isometry<FT> lap{1, {}};
+  Isometry<FT> lap{Sign::positive, {}};
   for (std::size_t li : c.links) lap = then(lap, g.links()[li].map);
   EXPECT_EQ(c.lap, lap);
   const Span<FT> L = g.lengths().length(0) + g.lengths().length(1) - g.lengths().length(2);
-  EXPECT_EQ(c.lap, (Isometry<FT>{-1, L}));
-  EXPECT_EQ(c.lap, (Isometry<FT>{-1, rat(q<FT>(4))}));
+  EXPECT_EQ(c.lap, (Isometry<FT>{Sign::negative, L}));
+  EXPECT_EQ(c.lap, (Isometry<FT>{Sign::negative, rat(q<FT>(4))}));
   EXPECT_EQ(c.domain, iv<FT>(1, false, 4, false));
   EXPECT_EQ(c.invariant, iv<FT>(1, false, 3, false));
   EXPECT_EQ(IntervalOps<FT>(B).image(c.invariant, c.lap), c.invariant);
@@ -490,7 +490,7 @@ TYPED_TEST(SurvivalTest, UnitSquareIdentityLap) {
   ASSERT_TRUE(res.cycle.has_value());
   const auto& c = *res.cycle;
   EXPECT_TRUE(c.positive_length);
-  EXPECT_EQ(c.lap.slope, 1);
+  EXPECT_EQ(c.lap.slope, Sign::positive);
   EXPECT_TRUE(c.lap.offset.is_zero());
   EXPECT_EQ(c.links.size(), 4u);
   EXPECT_EQ(c.invariant, c.domain);
@@ -573,7 +573,7 @@ TYPED_TEST(SurvivalTest, IrrationalTriangleDecidedExactly) {
   EXPECT_TRUE(g.ops().contains(res.last(a), touch));
   ASSERT_TRUE(res.cycle.has_value());
   EXPECT_TRUE(res.cycle->positive_length);
-  EXPECT_EQ(res.cycle->lap.slope, -1);
+  EXPECT_EQ(res.cycle->lap.slope, Sign::negative);
   EXPECT_EQ(res.cycle->lap.offset.text(B), "4 + 3*sqrt(2) - sqrt(10)");
   EXPECT_EQ(text(res.cycle->invariant, B), "(3*sqrt(2) - sqrt(10), 4)");
   EXPECT_EQ(text(res.cycle->domain, B), "(3*sqrt(2) - sqrt(10), 3*sqrt(2))");

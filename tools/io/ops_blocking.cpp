@@ -14,7 +14,7 @@ namespace {
 
 template <class FT>
 json surd_json(const ExtendedSurd<FT>& t) {
-  if (t.is_infinite()) return t.sign() > 0 ? "inf" : "-inf";
+  if (t.is_infinite()) return t.sign() == Sign::positive ? "inf" : "-inf";
   const Surd<FT> v = t.value.canonical();
   return {{"a", to_json(v.rational_part())}, {"b", to_json(v.coefficient())}, {"r", to_json(v.radicand())}};
 }

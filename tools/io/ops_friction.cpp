@@ -26,7 +26,7 @@ std::vector<FT> mu_fields(const json& query) {
     }
     std::string path = member_path(element_path("contacts", a), "mu");
     FT m = rational_from_json<FT>(list[a].at("mu"), path);
-    if (sign_of(m) < 0)
+    if (sign_of(m) == Sign::negative)
       throw_parse(path, "a friction coefficient must be >= 0; got " + to_json(m).template get<std::string>());
     mu.push_back(m);
   }
@@ -55,10 +55,10 @@ std::optional<json> frictional_force_closure(const json& query) {
   std::vector<PointContact<FT>> contacts = contacts_field<FT>(query, poly);
   std::vector<FT> mu = mu_fields<FT>(query);
   bool frictional = false;
-  for (const auto& m : mu) frictional |= sign_of(m) > 0;
+  for (const auto& m : mu) frictional |= sign_of(m) == Sign::positive;
   if (!frictional) return std::nullopt;
   std::size_t count = 0;
-  for (const auto& m : mu) count += sign_of(m) > 0 ? 2 : 1;
+  for (const auto& m : mu) count += sign_of(m) == Sign::positive ? 2 : 1;
   if (count > max_contacts)
     throw InputError(ErrorCode::too_large, "field \"contacts\": " + std::to_string(count) +
                                                " wrenches (a contact with mu > 0 has two); the limit is " +
@@ -113,7 +113,7 @@ json critical_friction_op(const json& query) {
   std::optional<FT> width;
   if (query.contains("width")) {
     width = rational_field<FT>(query, "width");
-    if (sign_of(*width) <= 0) throw_parse("width", "the interval width must be a positive rational");
+    if (sign_of(*width) != Sign::positive) throw_parse("width", "the interval width must be a positive rational");
   }
   CriticalFriction<FT> r = critical_friction(contacts);
   if (width && r.kind == CriticalFriction<FT>::Kind::algebraic) r.mu_star.refine_to(*width);

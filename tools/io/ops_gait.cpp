@@ -37,7 +37,8 @@ AngleValue<FT> angle_in(const json& query) {
     v = AngleValue<FT>::from_half_tangent(rational_from_json<FT>(a["t"], "angle.t"));
   } else if (a.contains("z")) {
     Vec2<FT> z = point_from_json<FT>(a["z"], "angle.z");
-    if (sign_of(z.x) == 0 && sign_of(z.y) == 0) throw InputError(ErrorCode::degenerate, "field \"angle.z\": zero direction");
+    if (sign_of(z.x) == Sign::zero && sign_of(z.y) == Sign::zero)
+      throw InputError(ErrorCode::degenerate, "field \"angle.z\": zero direction");
     v = AngleValue<FT>::from_direction(z);
   } else {
     throw_parse("angle", "needs \"t\" or \"z\"");

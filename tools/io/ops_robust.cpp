@@ -54,7 +54,7 @@ json robust_op(const json& query) {
     json cyc = json::array({T(c.start)});
     for (std::size_t li : c.links) cyc.push_back(T(g.target(li)));
     out["certificate"] = {{"cycle", cyc},
-                          {"lap", {{"slope", c.lap.slope}, {"offset", c.lap.offset.text(basis)}}},
+                          {"lap", {{"slope", to_int(c.lap.slope)}, {"offset", c.lap.offset.text(basis)}}},
                           {"domain", interval_text(c.domain, basis)},
                           {"invariant", interval_text(c.invariant, basis)},
                           {"positive_length", c.positive_length},

@@ -38,15 +38,15 @@ Rotation<FT> rotation_from_half_tangent(const FT& t) {
 /// Which half of the circle arg(z) lies in: 0 for [0, pi), 1 for [pi, 2 pi).
 template <class FT>
 int half_of(const Vec2<FT>& z) {
-  int sy = sign_of(z.y);
-  return (sy > 0 || (sy == 0 && sign_of(z.x) > 0)) ? 0 : 1;
+  Sign sy = sign_of(z.y);
+  return (sy == Sign::positive || (sy == Sign::zero && sign_of(z.x) == Sign::positive)) ? 0 : 1;
 }
 
-/// Compares arg(a) with arg(b), both taken in [0, 2 pi): -1, 0, +1.
+/// Compares arg(a) with arg(b), both taken in [0, 2 pi): smaller, equal, larger.
 template <class FT>
-int compare_arg(const Vec2<FT>& a, const Vec2<FT>& b) {
+Comparison compare_arg(const Vec2<FT>& a, const Vec2<FT>& b) {
   int ha = half_of(a), hb = half_of(b);
-  if (ha != hb) return ha < hb ? -1 : 1;
+  if (ha != hb) return compare(ha, hb);
   return -sign_of(cross(a, b));  // cross(a,b) > 0: b is ahead of a
 }
 
@@ -60,7 +60,8 @@ Vec2<FT> primitive_direction(const Vec2<FT>& z) {
   using boost::multiprecision::denominator;
   using boost::multiprecision::numerator;
   using Int = std::decay_t<decltype(numerator(z.x))>;
-  if (sign_of(z.x) == 0 || sign_of(z.y) == 0) return {FT(sign_of(z.x)), FT(sign_of(z.y))};
+  if (sign_of(z.x) == Sign::zero || sign_of(z.y) == Sign::zero)
+    return {FT(to_int(sign_of(z.x))), FT(to_int(sign_of(z.y)))};
   Int dx = denominator(z.x), dy = denominator(z.y);
   Int l = dx / boost::multiprecision::gcd(dx, dy) * dy;
   Int x = numerator(z.x) * (l / dx), y = numerator(z.y) * (l / dy);
@@ -79,7 +80,7 @@ struct AngleValue {
 
   /// The angle of a rational rotation given by its half-angle tangent; lies in (-pi, pi).
   static AngleValue from_half_tangent(const FT& t) {
-    return {primitive_direction(Vec2<FT>(FT(1) - t * t, FT(2) * t)), sign_of(t) < 0 ? -1 : 0};
+    return {primitive_direction(Vec2<FT>(FT(1) - t * t, FT(2) * t)), sign_of(t) == Sign::negative ? -1 : 0};
   }
 
   /// The angle in [0, 2 pi) of direction z (z != 0).
@@ -91,27 +92,27 @@ struct AngleValue {
   friend AngleValue operator+(const AngleValue& a, const AngleValue& b) {
     Vec2<FT> z = primitive_direction(Vec2<FT>{a.z.x * b.z.x - a.z.y * b.z.y, a.z.x * b.z.y + a.z.y * b.z.x});
     // arg(a) + arg(b) >= 2 pi exactly when the product's argument wrapped below arg(a).
-    std::int64_t carry = compare_arg(z, a.z) < 0 ? 1 : 0;
+    std::int64_t carry = compare_arg(z, a.z) == Comparison::smaller ? 1 : 0;
     return {z, a.turns + b.turns + carry};
   }
 
   friend AngleValue operator-(const AngleValue& a) {
     // -(k 2pi + phi) = (-k-1) 2pi + (2pi - phi), or -k 2pi when phi = 0.
     Vec2<FT> zc = primitive_direction(Vec2<FT>{a.z.x, -a.z.y});
-    bool phi_zero = sign_of(a.z.y) == 0 && sign_of(a.z.x) > 0;
+    bool phi_zero = sign_of(a.z.y) == Sign::zero && sign_of(a.z.x) == Sign::positive;
     return {zc, phi_zero ? -a.turns : -a.turns - 1};
   }
 
   friend AngleValue operator-(const AngleValue& a, const AngleValue& b) { return a + (-b); }
 
-  /// -1, 0, +1 as a <, ==, > b.
-  friend int compare(const AngleValue& a, const AngleValue& b) {
-    if (a.turns != b.turns) return a.turns < b.turns ? -1 : 1;
+  /// smaller, equal, larger as a <, ==, > b.
+  friend Comparison compare(const AngleValue& a, const AngleValue& b) {
+    if (a.turns != b.turns) return dexrot::compare(a.turns, b.turns);
     return compare_arg(a.z, b.z);
   }
-  friend bool operator==(const AngleValue& a, const AngleValue& b) { return compare(a, b) == 0; }
-  friend bool operator<(const AngleValue& a, const AngleValue& b) { return compare(a, b) < 0; }
-  friend bool operator<=(const AngleValue& a, const AngleValue& b) { return compare(a, b) <= 0; }
+  friend bool operator==(const AngleValue& a, const AngleValue& b) { return compare(a, b) == Comparison::equal; }
+  friend bool operator<(const AngleValue& a, const AngleValue& b) { return compare(a, b) == Comparison::smaller; }
+  friend bool operator<=(const AngleValue& a, const AngleValue& b) { return compare(a, b) != Comparison::larger; }
 };
 
 }  // namespace dexrot

@@ -35,7 +35,7 @@ FT power_of_two(long long e) {
 /// Rationals 0 < lo < |x| < hi with hi - lo <= |x| 2^-bits, for x != 0.
 template <class FT>
 std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
-  const Surd<FT> m = x.sign() < 0 ? -x : x;
+  const Surd<FT> m = x.sign() == Sign::negative ? -x : x;
   // Dyadic ends (a power of two, then bisection), so the bracket's size is its
   // precision, not the size of x's coefficients. The start is within a few
   // bits of |x|, from bit lengths: |a + b sqrt r| is about max(|a|, |b| sqrt r)
@@ -43,23 +43,23 @@ std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
   const FT& a = m.rational_part();
   const FT b2r = m.coefficient() * m.coefficient() * m.radicand();
   long long e = 0;
-  if (sign_of(b2r) == 0) e = detail::log2_estimate(a);
-  else if (sign_of(a) == 0) e = detail::log2_estimate(b2r) / 2;
+  if (sign_of(b2r) == Sign::zero) e = detail::log2_estimate(a);
+  else if (sign_of(a) == Sign::zero) e = detail::log2_estimate(b2r) / 2;
   else {
     long long ea = detail::log2_estimate(a), eb = detail::log2_estimate(b2r) / 2, big = ea > eb ? ea : eb;
     e = sign_of(a) == sign_of(m.coefficient()) ? big : detail::log2_estimate(FT(a * a - b2r)) - big;
   }
   FT lo(0), hi = detail::power_of_two<FT>(e - 4);
-  while (compare(Surd<FT>(hi), m) <= 0) hi *= 2;
-  while (compare(Surd<FT>(FT(hi / 2)), m) > 0) hi /= 2;  // now |x| < hi <= 2 |x|
+  while (compare(Surd<FT>(hi), m) != Comparison::larger) hi *= 2;
+  while (compare(Surd<FT>(FT(hi / 2)), m) == Comparison::larger) hi /= 2;  // now |x| < hi <= 2 |x|
   for (int n = 0; n <= bits; ++n) {
     FT mid = (lo + hi) / 2;
-    if (compare(Surd<FT>(mid), m) < 0) lo = mid;
+    if (compare(Surd<FT>(mid), m) == Comparison::smaller) lo = mid;
     else hi = mid;
   }
-  if (compare(Surd<FT>(hi), m) == 0) hi += hi - lo;
-  if (sign_of(lo) == 0) lo = hi / 4;
-  while (compare(Surd<FT>(lo), m) >= 0) lo /= 2;
+  if (compare(Surd<FT>(hi), m) == Comparison::equal) hi += hi - lo;
+  if (sign_of(lo) == Sign::zero) lo = hi / 4;
+  while (compare(Surd<FT>(lo), m) != Comparison::smaller) lo /= 2;
   return {lo, hi};
 }
 
@@ -67,14 +67,14 @@ std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
 template <class FT>
 FT rational_short_of(const Surd<FT>& x, int bits) {
   FT lo = bracket_magnitude(x, bits).first;
-  return x.sign() < 0 ? FT(-lo) : lo;
+  return x.sign() == Sign::negative ? FT(-lo) : lo;
 }
 
 /// The rational just beyond x (same sign, farther from 0), within |x| 2^-bits.
 template <class FT>
 FT rational_beyond(const Surd<FT>& x, int bits) {
   FT hi = bracket_magnitude(x, bits).second;
-  return x.sign() < 0 ? FT(-hi) : hi;
+  return x.sign() == Sign::negative ? FT(-hi) : hi;
 }
 
 }  // namespace dexrot

@@ -63,19 +63,21 @@ struct EdgeTriangle {
 template <class FT>
 bool normals_positively_span(const ConvexPolygon<FT>& poly, std::size_t a, std::size_t b, std::size_t c) {
   Vec2<FT> na = poly.outward_normal(a), nb = poly.outward_normal(b), nc = poly.outward_normal(c);
-  return sign_of(cross(na, nb)) > 0 && sign_of(cross(nb, nc)) > 0 && sign_of(cross(nc, na)) > 0;
+  return sign_of(cross(na, nb)) == Sign::positive && sign_of(cross(nb, nc)) == Sign::positive &&
+         sign_of(cross(nc, na)) == Sign::positive;
 }
 
 /// True iff p lies in the closed inner half-plane H_e of edge e's line.
 template <class FT>
 bool in_edge_halfplane(const ConvexPolygon<FT>& poly, std::size_t e, const Point2<FT>& p) {
-  return sign_of(cross(poly.direction(e), p - poly.vertex(e))) >= 0;
+  return sign_of(cross(poly.direction(e), p - poly.vertex(e))) != Sign::negative;
 }
 
 /// True iff p lies in the closed triangle with ccw vertices t (exact orientation tests).
 template <class FT>
 bool triangle_contains(const std::array<Point2<FT>, 3>& t, const Point2<FT>& p) {
-  return orientation(t[0], t[1], p) >= 0 && orientation(t[1], t[2], p) >= 0 && orientation(t[2], t[0], p) >= 0;
+  return orientation(t[0], t[1], p) != Orientation::right_turn &&
+         orientation(t[1], t[2], p) != Orientation::right_turn && orientation(t[2], t[0], p) != Orientation::right_turn;
 }
 
 /// The edge-triangle of edges a < b < c (precondition: normals_positively_span),
@@ -134,7 +136,7 @@ bool is_parallelogram(const ConvexPolygon<FT>& poly) {
 /// True iff the polygon is a rectangle: a parallelogram with a right angle (exact).
 template <class FT>
 bool is_rectangle(const ConvexPolygon<FT>& poly) {
-  return is_parallelogram(poly) && sign_of(dot(poly.direction(0), poly.direction(1))) == 0;
+  return is_parallelogram(poly) && sign_of(dot(poly.direction(0), poly.direction(1))) == Sign::zero;
 }
 
 }  // namespace dexrot

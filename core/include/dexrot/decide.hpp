@@ -55,7 +55,7 @@ template <class FT>
 std::optional<std::array<FT, 2>> lemma5_overlap(const BlockingRegions<FT>& from, const BlockingRegions<FT>& to) {
   auto a = sorted_range(from.delta23), b = sorted_range(to.delta12);
   FT lo = a[0] < b[0] ? b[0] : a[0], hi = a[1] < b[1] ? a[1] : b[1];
-  if (hi < lo || sign_of(hi) <= 0) return std::nullopt;
+  if (hi < lo || sign_of(hi) != Sign::positive) return std::nullopt;
   return std::array<FT, 2>{lo, hi};
 }
 

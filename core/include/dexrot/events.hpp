@@ -91,8 +91,8 @@ constexpr std::string_view contact_name(Contact c) {
   }
   return "unknown";
 }
-/// +1 for ccw (theta increasing), -1 for cw.
-constexpr int sense_sign(Sense s) { return s == Sense::ccw ? 1 : -1; }
+/// positive for ccw (theta increasing), negative for cw.
+constexpr Sign sense_sign(Sense s) { return s == Sense::ccw ? Sign::positive : Sign::negative; }
 
 // ---- contact parameters as functions of the rotation ----
 
@@ -226,9 +226,9 @@ struct TrackingEvent {
   bool start_blocked_i = false;   ///< G = P at the reference pose
 };
 
-/// -1, 0, +1 as event parameter a comes before, with, after b in the motion's sense.
+/// smaller, equal, larger as event parameter a comes before, with, after b in the motion's sense.
 template <class FT>
-int compare_along(const ExtendedSurd<FT>& a, const ExtendedSurd<FT>& b, Sense sense) {
+Comparison compare_along(const ExtendedSurd<FT>& a, const ExtendedSurd<FT>& b, Sense sense) {
   return sense == Sense::ccw ? compare(a, b) : compare(b, a);
 }
 
@@ -247,13 +247,13 @@ template <class FT>
 EventCandidate<FT> blocked_candidate(EventKind kind, const Vec2<FT>& n, const Vec2<FT>& PQ, Sense sense) {
   // z = (Q - P) * conj(n): R n = e^{i theta} n is parallel to Q - P iff e^{i theta} = +-z/|z|.
   Vec2<FT> z{dot(PQ, n), cross(n, PQ)};
-  const int sigma = sense_sign(sense);
+  const Sign sigma = sense_sign(sense);
   EventCandidate<FT> ev;
   ev.kind = kind;
   FT N = squared_length(z);
-  int sy = sign_of(z.y);
-  if (sy == 0) {  // blocked at the start; next at theta = +-pi
-    FT m = sign_of(z.x) < 0 ? FT(-z.x) : z.x;
+  Sign sy = sign_of(z.y);
+  if (sy == Sign::zero) {  // blocked at the start; next at theta = +-pi
+    FT m = sign_of(z.x) == Sign::negative ? FT(-z.x) : z.x;
     ev.rotation = Vec2<FT>(FT(-m), FT(0));
     ev.t = ExtendedSurd<FT>::infinity(sigma);
     ev.angle = AngleValue<FT>{*ev.rotation, sense == Sense::ccw ? 0 : -1};
@@ -267,18 +267,18 @@ EventCandidate<FT> blocked_candidate(EventKind kind, const Vec2<FT>& n, const Ve
   return ev;
 }
 
-/// +1 if s moves above K, -1 below, just after the point where s = K, in the
-/// motion's sense; d1 = sign of ds/dtheta there, d2 = sign of d2s/dtheta2.
-inline int side_after(int d1, int d2, int sigma) { return d1 != 0 ? d1 * sigma : d2; }
+/// positive if s moves above K, negative below, just after the point where s = K,
+/// in the motion's sense; d1 = sign of ds/dtheta there, d2 = sign of d2s/dtheta2.
+inline Sign side_after(Sign d1, Sign d2, Sign sigma) { return d1 != Sign::zero ? d1 * sigma : d2; }
 
 /// The first exit of s (form f) from [0, 1] in the motion's sense within
 /// theta in [0, pi] (resp. [-pi, 0]); nullopt if none. Assumes 0 <= s(0) <= 1.
 template <class FT>
 std::optional<EventCandidate<FT>> leave_candidate(const TrigForm<FT>& f, Contact contact, Sense sense) {
-  const int sigma = sense_sign(sense);
+  const Sign sigma = sense_sign(sense);
   std::optional<EventCandidate<FT>> best;
   auto offer = [&](int end, const ExtendedSurd<FT>& t) {
-    if (best && compare_along(best->t, t, sense) <= 0) return;
+    if (best && compare_along(best->t, t, sense) != Comparison::larger) return;
     EventCandidate<FT> ev;
     ev.kind = EventKind::leaves;
     ev.contact = contact;
@@ -288,11 +288,11 @@ std::optional<EventCandidate<FT>> leave_candidate(const TrigForm<FT>& f, Contact
     best = ev;
   };
   for (int K = 0; K <= 1; ++K) {
-    const int outward = K == 0 ? -1 : 1;
+    const Sign outward = K == 0 ? Sign::negative : Sign::positive;
     const FT a = f.alpha - f.beta - K, b = 2 * f.gamma, c = f.alpha + f.beta - K;
-    const int d2 = sign_of(FT(f.alpha - K));  // s'' where s = K
+    const Sign d2 = sign_of(FT(f.alpha - K));  // s'' where s = K
     // The start: s(0) = K and s moves out at once (s'(0) = gamma).
-    if (sign_of(c) == 0 && side_after(sign_of(f.gamma), d2, sigma) == outward) {
+    if (sign_of(c) == Sign::zero && side_after(sign_of(f.gamma), d2, sigma) == outward) {
       offer(K, ExtendedSurd<FT>(Surd<FT>(0)));
       continue;
     }
@@ -302,7 +302,7 @@ std::optional<EventCandidate<FT>> leave_candidate(const TrigForm<FT>& f, Contact
       if (root.value.sign() != sigma) continue;  // not strictly ahead of the start
       if (side_after(root.slope, d2, sigma) == outward) offer(K, ExtendedSurd<FT>(root.value));
     }
-    if (sign_of(a) == 0) {  // s(+-pi) = K: root at t = +-inf; s'(pi) = -gamma
+    if (sign_of(a) == Sign::zero) {  // s(+-pi) = K: root at t = +-inf; s'(pi) = -gamma
       if (side_after(-sign_of(f.gamma), d2, sigma) == outward) offer(K, ExtendedSurd<FT>::infinity(sigma));
     }
   }
@@ -320,7 +320,7 @@ void validate_tracking_edge(const Grip<FT>& grip, std::size_t k) {
 template <class FT>
 void validate_tracking_start(const ContactForms<FT>& forms) {
   FT s0 = forms.s_M.at_start();
-  if (sign_of(s0) < 0 || sign_of(FT(s0 - 1)) > 0)
+  if (sign_of(s0) == Sign::negative || sign_of(FT(s0 - 1)) == Sign::positive)
     throw InputError(ErrorCode::not_on_edge, "tracking contact M (the foot of G on e_k) is not on the closed edge e_k "
                                              "at the reference pose (s_M = " + to_text(s0) + ")");
 }
@@ -348,7 +348,7 @@ std::vector<EventCandidate<FT>> all_candidate_events(const Grip<FT>& grip, std::
   for (const auto& [form, who] : contacts)
     if (auto ev = detail::leave_candidate(*form, who, sense)) out.push_back(*ev);
   std::stable_sort(out.begin(), out.end(), [&](const EventCandidate<FT>& a, const EventCandidate<FT>& b) {
-    return compare_along(a.t, b.t, sense) < 0;
+    return compare_along(a.t, b.t, sense) == Comparison::smaller;
   });
   return out;
 }
@@ -361,18 +361,18 @@ TrackingEvent<FT> first_event(const Grip<FT>& grip, std::size_t k, Sense sense) 
   ev.sense = sense;
   const auto& poly = grip.polygon();
   Vec2<FT> PQ = grip.Q() - grip.P();
-  ev.start_blocked_j = sign_of(cross(poly.outward_normal(grip.i()), PQ)) == 0;
-  ev.start_blocked_i = sign_of(cross(poly.outward_normal(grip.j()), PQ)) == 0;
+  ev.start_blocked_j = sign_of(cross(poly.outward_normal(grip.i()), PQ)) == Sign::zero;
+  ev.start_blocked_i = sign_of(cross(poly.outward_normal(grip.j()), PQ)) == Sign::zero;
   // all is non-empty: the two blocked events are always there.
   for (const auto& c : all) {
-    if (compare_along(c.t, all.front().t, sense) != 0) break;
+    if (compare_along(c.t, all.front().t, sense) != Comparison::equal) break;
     ev.events.push_back(c);
   }
   const EventCandidate<FT>& first = ev.events.front();
   ev.kind = ev.events.size() > 1 ? EventKind::tie : first.kind;
   ev.t = first.t;
   ev.angle = first.angle;
-  ev.at_start = first.t.is_finite() && first.t.value.sign() == 0;
+  ev.at_start = first.t.is_finite() && first.t.value.sign() == Sign::zero;
   for (const auto& c : ev.events) {
     if (c.rotation && !ev.rotation) {
       ev.rotation = c.rotation;
@@ -398,10 +398,10 @@ template <class FT>
 std::optional<Sense> sense_towards(const Grip<FT>& grip, EventKind target) {
   const auto& poly = grip.polygon();
   Vec2<FT> PQ = grip.Q() - grip.P();
-  int s = target == EventKind::blocked_j ? -sign_of(cross(poly.outward_normal(grip.i()), PQ))
-                                         : sign_of(cross(poly.outward_normal(grip.j()), PQ));
-  if (s == 0) return std::nullopt;
-  return s > 0 ? Sense::ccw : Sense::cw;
+  Sign s = target == EventKind::blocked_j ? -sign_of(cross(poly.outward_normal(grip.i()), PQ))
+                                          : sign_of(cross(poly.outward_normal(grip.j()), PQ));
+  if (s == Sign::zero) return std::nullopt;
+  return s == Sign::positive ? Sense::ccw : Sense::cw;
 }
 
 /// True iff the event is `kind`, or a tie that includes it.

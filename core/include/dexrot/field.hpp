@@ -11,6 +11,8 @@
 // mpq for every operation; its orientation is filtered (interval_filter.hpp).
 #pragma once
 
+#include "dexrot/sign.hpp"
+
 #include <boost/multiprecision/gmp.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -25,16 +27,16 @@ namespace dexrot {
 using Rational = boost::multiprecision::mpq_rational;   // default backend
 using CppRational = boost::multiprecision::cpp_rational; // independent backend
 
-/// Sign of an element of an ordered field: -1, 0 or +1.
+/// Sign of an element of an ordered field (CGAL's sign).
 template <class FT>
-int sign_of(const FT& x) {
+Sign sign_of(const FT& x) {
   static const FT zero(0);
-  return (zero < x) - (x < zero);
+  return zero < x ? Sign::positive : (x < zero ? Sign::negative : Sign::zero);
 }
 
 /// Sign of an unevaluated Boost.Multiprecision expression (e.g. `s - 1`).
 template <class Tag, class A1, class A2, class A3, class A4>
-int sign_of(const boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4>& e) {
+Sign sign_of(const boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4>& e) {
   using Value = typename boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4>::result_type;
   return sign_of(Value(e));
 }

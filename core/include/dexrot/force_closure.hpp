@@ -46,7 +46,9 @@ FT dot3(const Wrench<FT>& a, const Wrench<FT>& b) {
 /// Rank of a set of 3-vectors (0..3), exactly.
 template <class FT>
 int wrench_rank(const std::vector<Wrench<FT>>& w) {
-  auto nonzero = [](const Wrench<FT>& v) { return sign_of(v[0]) || sign_of(v[1]) || sign_of(v[2]); };
+  auto nonzero = [](const Wrench<FT>& v) {
+    return sign_of(v[0]) != Sign::zero || sign_of(v[1]) != Sign::zero || sign_of(v[2]) != Sign::zero;
+  };
   int rank = 0;
   for (std::size_t a = 0; a < w.size() && rank < 1; ++a) rank = nonzero(w[a]) ? 1 : rank;
   for (std::size_t a = 0; a < w.size(); ++a)
@@ -55,7 +57,7 @@ int wrench_rank(const std::vector<Wrench<FT>>& w) {
       if (!nonzero(c)) continue;
       rank = std::max(rank, 2);
       for (std::size_t d = 0; d < w.size(); ++d)
-        if (sign_of(dot3(c, w[d])) != 0) return 3;
+        if (sign_of(dot3(c, w[d])) != Sign::zero) return 3;
     }
   return rank;
 }
@@ -64,7 +66,9 @@ int wrench_rank(const std::vector<Wrench<FT>>& w) {
 /// the contacts can resist) if one exists; empty iff force closure.
 template <class FT>
 std::optional<Wrench<FT>> unresisted_direction(const std::vector<Wrench<FT>>& w) {
-  auto nonzero = [](const Wrench<FT>& v) { return sign_of(v[0]) || sign_of(v[1]) || sign_of(v[2]); };
+  auto nonzero = [](const Wrench<FT>& v) {
+    return sign_of(v[0]) != Sign::zero || sign_of(v[1]) != Sign::zero || sign_of(v[2]) != Sign::zero;
+  };
   int rank = wrench_rank(w);
   if (rank == 0) return Wrench<FT>{FT(1), FT(0), FT(0)};
   if (rank == 1) {  // any y orthogonal to the one direction
@@ -87,9 +91,9 @@ std::optional<Wrench<FT>> unresisted_direction(const std::vector<Wrench<FT>>& w)
       if (!nonzero(y)) continue;
       bool some_neg = false, some_pos = false;
       for (const auto& v : w) {
-        int s = sign_of(dot3(y, v));
-        some_neg |= s < 0;
-        some_pos |= s > 0;
+        Sign s = sign_of(dot3(y, v));
+        some_neg |= s == Sign::negative;
+        some_pos |= s == Sign::positive;
       }
       if (!some_neg) return y;
       if (!some_pos) return Wrench<FT>{-y[0], -y[1], -y[2]};
@@ -109,9 +113,9 @@ bool positively_spans(const std::vector<Wrench<FT>>& w) {
 template <class FT>
 bool positively_spans_four(const std::array<Wrench<FT>, 4>& w) {
   auto det3 = [](const Wrench<FT>& a, const Wrench<FT>& b, const Wrench<FT>& c) { return dot3(a, cross3(b, c)); };
-  int s0 = sign_of(det3(w[1], w[2], w[3])), s1 = -sign_of(det3(w[0], w[2], w[3])),
-      s2 = sign_of(det3(w[0], w[1], w[3])), s3 = -sign_of(det3(w[0], w[1], w[2]));
-  return s0 != 0 && s0 == s1 && s1 == s2 && s2 == s3;
+  Sign s0 = sign_of(det3(w[1], w[2], w[3])), s1 = -sign_of(det3(w[0], w[2], w[3])),
+       s2 = sign_of(det3(w[0], w[1], w[3])), s3 = -sign_of(det3(w[0], w[1], w[2]));
+  return s0 != Sign::zero && s0 == s1 && s1 == s2 && s2 == s3;
 }
 
 template <class FT>

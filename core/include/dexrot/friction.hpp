@@ -43,7 +43,7 @@ std::array<Vec2<FT>, 2> cone_edges(const Vec2<FT>& push, const FT& mu) {
 /// else the wrenches of the two cone edges (in cone_edges' order).
 template <class FT>
 std::vector<Wrench<FT>> friction_wrenches(const PointContact<FT>& c, const FT& mu) {
-  if (sign_of(mu) == 0) return {contact_wrench(c)};
+  if (sign_of(mu) == Sign::zero) return {contact_wrench(c)};
   auto e = cone_edges(c.push, mu);
   return {contact_wrench(PointContact<FT>{c.point, e[0]}), contact_wrench(PointContact<FT>{c.point, e[1]})};
 }
@@ -74,7 +74,7 @@ bool is_force_closure_shared(const std::vector<PointContact<FT>>& contacts, cons
 template <class FT>
 bool strictly_inside_cone(const Vec2<FT>& v, const Vec2<FT>& push, const FT& mu) {
   FT a = dot(v, push), b = dot(v, perp_ccw(push));
-  if (sign_of(a) <= 0) return false;
+  if (sign_of(a) != Sign::positive) return false;
   FT ma = mu * a;
   return b < ma && -ma < b;
 }
@@ -97,16 +97,16 @@ bool positively_spans_by_signs(std::size_t n, SignFn det_sign) {
   bool rank3 = false;
   for (std::size_t a = 0; a < n && !rank3; ++a)
     for (std::size_t b = a + 1; b < n && !rank3; ++b)
-      for (std::size_t c = b + 1; c < n && !rank3; ++c) rank3 = det_sign(a, b, c) != 0;
+      for (std::size_t c = b + 1; c < n && !rank3; ++c) rank3 = det_sign(a, b, c) != Sign::zero;
   if (!rank3) return false;
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a + 1; b < n; ++b) {
       bool pos = false, neg = false;
       for (std::size_t c = 0; c < n; ++c) {
         if (c == a || c == b) continue;
-        int s = det_sign(a, b, c);
-        pos |= s > 0;
-        neg |= s < 0;
+        Sign s = det_sign(a, b, c);
+        pos |= s == Sign::positive;
+        neg |= s == Sign::negative;
       }
       if (pos != neg) return false;  // independent pair with one-sided signs: y = +-(w_a x w_b) is unresisted
     }
@@ -127,7 +127,7 @@ using Poly = std::vector<FT>;
 
 template <class FT>
 Poly<FT> trimmed(Poly<FT> p) {
-  while (!p.empty() && sign_of(p.back()) == 0) p.pop_back();
+  while (!p.empty() && sign_of(p.back()) == Sign::zero) p.pop_back();
   return p;
 }
 
@@ -164,21 +164,21 @@ std::vector<IntOf<FT>> integer_coefficients(const Poly<FT>& p) {
 /// sum a_i n^i d^(deg-i), in integers (no gcd per operation, unlike rational
 /// Horner at a long x).
 template <class FT>
-int psign_int(const std::vector<IntOf<FT>>& a, const FT& x) {
+Sign psign_int(const std::vector<IntOf<FT>>& a, const FT& x) {
   using Int = IntOf<FT>;
-  if (a.empty()) return 0;
+  if (a.empty()) return Sign::zero;
   const Int n(boost::multiprecision::numerator(x)), d(boost::multiprecision::denominator(x));
   Int v = a.back(), dp(1);
   for (std::size_t i = a.size() - 1; i-- > 0;) {
     dp *= d;
     v = Int(v * n) + Int(a[i] * dp);
   }
-  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+  return v > 0 ? Sign::positive : (v < 0 ? Sign::negative : Sign::zero);
 }
 
 /// Sign of p(x), exactly.
 template <class FT>
-int psign(const Poly<FT>& p, const FT& x) {
+Sign psign(const Poly<FT>& p, const FT& x) {
   return psign_int(integer_coefficients(p), x);
 }
 
@@ -252,11 +252,12 @@ std::vector<Poly<FT>> sturm_sequence(const Poly<FT>& p) {
 
 template <class FT>
 int sign_changes(const std::vector<Poly<FT>>& sturm, const FT& x) {
-  int changes = 0, last = 0;
+  int changes = 0;
+  Sign last = Sign::zero;
   for (const auto& p : sturm) {
-    int s = psign(p, x);
-    if (s == 0) continue;
-    if (last != 0 && s != last) ++changes;
+    Sign s = psign(p, x);
+    if (s == Sign::zero) continue;
+    if (last != Sign::zero && s != last) ++changes;
     last = s;
   }
   return changes;
@@ -278,24 +279,24 @@ struct RealRoot {
   Poly<FT> poly;
   FT lo, hi;
   bool exact = false;
-  int sign_lo = 0;  ///< sign of poly at lo when known (0: not yet computed)
+  Sign sign_lo = Sign::zero;  ///< sign of poly at lo when known (zero: not yet computed)
   std::vector<IntOf<FT>> ipoly;  ///< poly with integer coefficients, when computed
 
   /// Sign of poly at x.
-  int eval_sign(const FT& x) {
+  Sign eval_sign(const FT& x) {
     if (ipoly.empty()) ipoly = integer_coefficients(poly);
     return psign_int(ipoly, x);
   }
 
   static RealRoot rational(const FT& x) { return {Poly<FT>{-x, FT(1)}, x, x, true}; }
 
-  int sign_at_lo() {
-    if (sign_lo == 0) sign_lo = eval_sign(lo);
+  Sign sign_at_lo() {
+    if (sign_lo == Sign::zero) sign_lo = eval_sign(lo);
     return sign_lo;
   }
   /// Shrinks the open interval at v (strictly inside), where poly has sign sv.
-  void split(const FT& v, int sv) {
-    if (sv == 0) {
+  void split(const FT& v, Sign sv) {
+    if (sv == Sign::zero) {
       lo = hi = v;
       exact = true;
     } else if (sv == sign_at_lo()) {
@@ -315,20 +316,20 @@ struct RealRoot {
   }
 };
 
-/// -1, 0, +1 as x <, =, > y, exactly (refines both).
+/// smaller, equal, larger as x <, =, > y, exactly (refines both).
 template <class FT>
-int compare(RealRoot<FT>& x, RealRoot<FT>& y) {
+Comparison compare(RealRoot<FT>& x, RealRoot<FT>& y) {
   std::optional<Poly<FT>> g;  // gcd of the two polynomials, once needed
   for (int round = 0;; ++round) {
-    if (x.exact && y.exact) return (y.lo < x.lo) - (x.lo < y.lo);
-    if (x.hi < y.lo || (x.hi == y.lo && !(x.exact && y.exact))) return -1;
-    if (y.hi < x.lo || (y.hi == x.lo && !(x.exact && y.exact))) return 1;
+    if (x.exact && y.exact) return dexrot::compare(x.lo, y.lo);
+    if (x.hi < y.lo || (x.hi == y.lo && !(x.exact && y.exact))) return Comparison::smaller;
+    if (y.hi < x.lo || (y.hi == x.lo && !(x.exact && y.exact))) return Comparison::larger;
     // The intervals overlap.
     if (x.exact != y.exact) {
       RealRoot<FT>& open = x.exact ? y : x;
       const FT v = x.exact ? x.lo : y.lo;  // strictly inside open's interval
-      int s = open.eval_sign(v);
-      if (s == 0) return 0;  // open's only root in its interval
+      Sign s = open.eval_sign(v);
+      if (s == Sign::zero) return Comparison::equal;  // open's only root in its interval
       open.split(v, s);
       continue;
     }
@@ -338,7 +339,7 @@ int compare(RealRoot<FT>& x, RealRoot<FT>& y) {
         FT lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
         // g divides both, so it has no root at lo or hi (each is an end of
         // one of the intervals); it has at most one root in the overlap.
-        if (psign(*g, lo) * psign(*g, hi) < 0) return 0;
+        if (psign(*g, lo) * psign(*g, hi) == Sign::negative) return Comparison::equal;
       }
     }
     x.refine();
@@ -348,15 +349,15 @@ int compare(RealRoot<FT>& x, RealRoot<FT>& y) {
 
 /// Sign of q at the root, exactly.
 template <class FT>
-int sign_at(const Poly<FT>& q_in, RealRoot<FT> r) {
+Sign sign_at(const Poly<FT>& q_in, RealRoot<FT> r) {
   Poly<FT> q = trimmed(q_in);
-  if (q.empty()) return 0;
+  if (q.empty()) return Sign::zero;
   if (r.exact) return psign(q, r.lo);
   Poly<FT> g = poly_gcd(r.poly, q);
-  if (degree(g) >= 1 && psign(g, r.lo) * psign(g, r.hi) < 0) return 0;
+  if (degree(g) >= 1 && psign(g, r.lo) * psign(g, r.hi) == Sign::negative) return Sign::zero;
   auto sturm = sturm_sequence(square_free(q));
   while (true) {
-    if (psign(q, r.lo) != 0 && psign(q, r.hi) != 0 && roots_between(sturm, r.lo, r.hi) == 0)
+    if (psign(q, r.lo) != Sign::zero && psign(q, r.hi) != Sign::zero && roots_between(sturm, r.lo, r.hi) == 0)
       return psign(q, FT((r.lo + r.hi) / FT(2)));
     r.refine();
     if (r.exact) return psign(q, r.lo);
@@ -392,7 +393,7 @@ void isolate_roots(const Poly<FT>& p, const std::vector<Poly<FT>>& sturm, const 
     return;
   }
   FT m = (a + b) / FT(2);
-  if (psign(p, m) == 0) {  // a rational root: record it and deflate
+  if (psign(p, m) == Sign::zero) {  // a rational root: record it and deflate
     out.push_back(RealRoot<FT>::rational(m));
     isolate_roots(divide(p, Poly<FT>{-m, FT(1)}).first, a, b, out);
     return;
@@ -424,8 +425,8 @@ FT simplest_between(FT lo, std::optional<FT> hi) {
 /// The simplest rational in r's open interval (either sign).
 template <class FT>
 FT simplest_in(const RealRoot<FT>& r) {
-  if (sign_of(r.lo) < 0 && sign_of(r.hi) > 0) return FT(0);
-  if (sign_of(r.hi) <= 0) return FT(-simplest_between(FT(-r.hi), std::optional<FT>(FT(-r.lo))));
+  if (sign_of(r.lo) == Sign::negative && sign_of(r.hi) == Sign::positive) return FT(0);
+  if (sign_of(r.hi) != Sign::positive) return FT(-simplest_between(FT(-r.hi), std::optional<FT>(FT(-r.lo))));
   return simplest_between(r.lo, std::optional<FT>(r.hi));
 }
 
@@ -473,12 +474,12 @@ void settle_rational(RealRoot<FT>& r) {
   auto a = integer_coefficients(r.poly);
   if (no_rational_root<FT>(a)) return;
   FT lead = FT(a.back());
-  if (sign_of(lead) < 0) lead = -lead;
+  if (sign_of(lead) == Sign::negative) lead = -lead;
   FT width = FT(1) / (lead * lead);
   for (int step = 0; !r.exact && !(r.hi - r.lo < width); ++step) {
     if (step % 16 == 0) {
       FT s = simplest_in(r);
-      if (r.eval_sign(s) == 0) {
+      if (r.eval_sign(s) == Sign::zero) {
         r = RealRoot<FT>::rational(s);
         return;
       }
@@ -487,7 +488,7 @@ void settle_rational(RealRoot<FT>& r) {
   }
   if (r.exact) return;
   FT s = simplest_in(r);
-  if (r.eval_sign(s) == 0) r = RealRoot<FT>::rational(s);
+  if (r.eval_sign(s) == Sign::zero) r = RealRoot<FT>::rational(s);
 }
 
 // ------------------------------------------------ the critical coefficient mu*
@@ -529,9 +530,9 @@ struct CriticalFriction {
 };
 
 /// The permutation sign of sorting (a, b, c) times the index of the sorted triple.
-inline std::pair<int, std::array<std::size_t, 3>> sorted_triple(std::size_t a, std::size_t b, std::size_t c) {
+inline std::pair<Sign, std::array<std::size_t, 3>> sorted_triple(std::size_t a, std::size_t b, std::size_t c) {
   std::array<std::size_t, 3> t{a, b, c};
-  int s = 1;
+  Sign s = Sign::positive;
   if (t[0] > t[1]) std::swap(t[0], t[1]), s = -s;
   if (t[1] > t[2]) std::swap(t[1], t[2]), s = -s;
   if (t[0] > t[1]) std::swap(t[0], t[1]), s = -s;
@@ -549,12 +550,12 @@ bool force_closure_at_root(const std::vector<PointContact<FT>>& contacts, const 
     for (const auto& x : w) at.push_back({x[0][0] + mu.lo * x[1][0], x[0][1] + mu.lo * x[1][1], x[0][2] + mu.lo * x[1][2]});
     return positively_spans(at);
   }
-  std::vector<int> sign(n * n * n, 0);
+  std::vector<Sign> sign(n * n * n, Sign::zero);
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a + 1; b < n; ++b)
       for (std::size_t c = b + 1; c < n; ++c) sign[(a * n + b) * n + c] = sign_at(det_polynomial(w[a], w[b], w[c]), mu);
   return positively_spans_by_signs(n, [&](std::size_t a, std::size_t b, std::size_t c) {
-    if (a == b || b == c || a == c) return 0;
+    if (a == b || b == c || a == c) return Sign::zero;
     auto [s, t] = sorted_triple(a, b, c);
     return s * sign[(t[0] * n + t[1]) * n + t[2]];
   });
@@ -573,12 +574,13 @@ CriticalFriction<FT> critical_friction(const std::vector<PointContact<FT>>& cont
     for (std::size_t b = a + 1; b < w.size(); ++b)
       for (std::size_t c = b + 1; c < w.size(); ++c) {
         Poly<FT> p = det_polynomial(w[a], w[b], w[c]);
-        while (!p.empty() && sign_of(p[0]) == 0) p.erase(p.begin());
+        while (!p.empty() && sign_of(p[0]) == Sign::zero) p.erase(p.begin());
         if (degree(p) < 1) continue;
         p = square_free(p);
         if (std::find(polys.begin(), polys.end(), p) != polys.end()) continue;
         FT bound(0);  // Cauchy: every root has |x| < 1 + max |p_i| (p monic)
-        for (std::size_t i = 0; i + 1 < p.size(); ++i) bound = std::max(bound, sign_of(p[i]) < 0 ? FT(-p[i]) : p[i]);
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+          bound = std::max(bound, sign_of(p[i]) == Sign::negative ? FT(-p[i]) : p[i]);
         upper = std::max(upper, FT(bound + FT(1)));
         polys.push_back(std::move(p));
       }
@@ -595,10 +597,11 @@ CriticalFriction<FT> critical_friction(const std::vector<PointContact<FT>>& cont
   for (const auto& p : polys) isolate_roots(p, FT(0), upper, roots);
   std::vector<std::size_t> order(roots.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return compare(roots[x], roots[y]) < 0; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t x, std::size_t y) { return compare(roots[x], roots[y]) == Comparison::smaller; });
   std::vector<RealRoot<FT>> distinct;
   for (std::size_t i : order)
-    if (distinct.empty() || compare(distinct.back(), roots[i]) != 0) distinct.push_back(roots[i]);
+    if (distinct.empty() || compare(distinct.back(), roots[i]) != Comparison::equal) distinct.push_back(roots[i]);
   out.candidates = distinct.size();
   // Gap g (0..m) is the open interval between root g-1 (or 0) and root g (or
   // infinity); force closure is constant on it and monotone in g; gap m is true.
@@ -648,7 +651,7 @@ Poly<FT> integer_polynomial(const Poly<FT>& p) {
   if (g < 0) g = -g;
   if (g != 0)
     for (auto& c : out) c /= FT(g);
-  if (!out.empty() && sign_of(out.back()) < 0)
+  if (!out.empty() && sign_of(out.back()) == Sign::negative)
     for (auto& c : out) c = -c;
   return out;
 }

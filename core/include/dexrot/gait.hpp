@@ -121,7 +121,7 @@ namespace detail {
 /// tan(theta/2) of an angle 0 < theta <= pi given by its direction (arg z = theta).
 template <class FT>
 ExtendedSurd<FT> half_tangent_of(const Vec2<FT>& z) {
-  if (sign_of(z.y) == 0) return ExtendedSurd<FT>::plus_infinity();  // theta = pi
+  if (sign_of(z.y) == Sign::zero) return ExtendedSurd<FT>::plus_infinity();  // theta = pi
   return ExtendedSurd<FT>(Surd<FT>(FT(-z.x / z.y), FT(FT(1) / z.y), squared_length(z)));
 }
 
@@ -177,7 +177,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
   std::array<std::size_t, 3> edges{sequence[0], sequence[1], sequence[2]};
   GaitResult<FT> out;
   const AngleValue<FT> zero = AngleValue<FT>::zero();
-  out.sense = compare(request, zero) < 0 ? Sense::cw : Sense::ccw;
+  out.sense = compare(request, zero) == Comparison::smaller ? Sense::cw : Sense::ccw;
   const bool ccw = out.sense == Sense::ccw;
   const AngleValue<FT> goal = ccw ? request : -request;  // magnitude
   AngleValue<FT> turned = zero;                           // magnitude so far
@@ -201,7 +201,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     stop(GaitStop::fingers_meet, "step " + std::to_string(s + 1) + ": the two fixed fingers meet at a vertex");
     return false;
   };
-  for (std::size_t s = 0; compare(turned, goal) < 0; ++s) {
+  for (std::size_t s = 0; compare(turned, goal) == Comparison::smaller; ++s) {
     if (s == max_steps) {
       stop(GaitStop::step_limit, "step limit of " + std::to_string(max_steps) + " reached");
       return out;
@@ -220,7 +220,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     Pose<FT> start = Pose<FT>::identity();
     TrackingState<FT> st0 = tracking_state(g, c, start);
     step.pusher = {(free_finger + 3) % 4, c, st0.M};
-    if (sign_of(st0.s_M) < 0 || sign_of(FT(st0.s_M - 1)) > 0) {
+    if (sign_of(st0.s_M) == Sign::negative || sign_of(FT(st0.s_M - 1)) == Sign::positive) {
       stop(GaitStop::pusher_off_edge, "step " + std::to_string(s) + ": the pusher's contact (the foot of G on e_" + std::to_string(c) +
                    ") is off its edge");
       return out;
@@ -231,11 +231,12 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     AngleValue<FT> left = goal - turned;
     // Exact and slip modes: does the request end inside this step, before its event?
     if (mode != GaitMode::robust) {
-      bool before_pi = compare(left, AngleValue<FT>::from_direction(Vec2<FT>(FT(-1), FT(0)))) <= 0 && left.turns == 0;
+      bool before_pi = compare(left, AngleValue<FT>::from_direction(Vec2<FT>(FT(-1), FT(0)))) != Comparison::larger &&
+                       left.turns == 0;
       if (before_pi) {
         ExtendedSurd<FT> t_left = detail::half_tangent_of(left.z);
         if (!ccw) t_left = -t_left;
-        if (compare_along(t_left, ev.t, out.sense) <= 0) {
+        if (compare_along(t_left, ev.t, out.sense) != Comparison::larger) {
           step.partial = true;
           step.rotation = ccw ? left : -left;
           turned = goal;
@@ -290,7 +291,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
                      "end of its edge would leave at once)");
         return out;
       }
-      if (compare(turned, goal) >= 0) break;
+      if (compare(turned, goal) != Comparison::smaller) break;
       // The contact left near an end moves with its finger: P is released, Q becomes P, R becomes Q.
       if (step.stopped_short && ev.kind == EventKind::leaves) near_end = std::make_pair(ev.contact, ev.end);
       if (near_end) {
@@ -318,7 +319,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     out.total = out.total + step.rotation;
     step.total = out.total;
     std::optional<Pose<FT>> end = blocked_pose(g, ev);
-    if (!end && compare(turned, goal) >= 0) {  // reached; the end pose is irrational but not needed
+    if (!end && compare(turned, goal) != Comparison::smaller) {  // reached; the end pose is irrational but not needed
       out.steps.push_back(step);
       break;
     }
@@ -333,7 +334,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
     step.end_contacts = std::array<Point2<FT>, 3>{Pb, Qb, Rb};
     step.equilibrium_end = detail::concurrent_at(g, c, *end, Rb);
     out.steps.push_back(step);
-    if (compare(turned, goal) >= 0) break;  // reached: no hand-over needed
+    if (compare(turned, goal) != Comparison::smaller) break;  // reached: no hand-over needed
     if (!hand_over(s, Qb, Rb)) return out;
   }
   out.reached = true;

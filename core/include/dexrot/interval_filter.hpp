@@ -143,7 +143,7 @@ inline bool homogeneous_below_2_62(const Point2<SmallRational>& p, Homogeneous64
 /// and S_lo = sum(+-l_lo) (|S_lo| < 2^66), all exact in __int128; moving
 /// S_lo's floor(S_lo / 2^64) into S_hi leaves 0 <= S_lo < 2^64, so D's sign
 /// is S_hi's, or S_lo's when S_hi = 0.
-inline int sign_192(const Homogeneous64& a, const Homogeneous64& b, const Homogeneous64& c) {
+inline Sign sign_192(const Homogeneous64& a, const Homogeneous64& b, const Homogeneous64& c) {
   __int128 hi = 0, lo = 0;
   auto term = [&](std::int64_t w, const Homogeneous64& p, const Homogeneous64& q, bool negative) {
     __int128 m = static_cast<__int128>(p.X) * q.Y - static_cast<__int128>(q.X) * p.Y;
@@ -160,7 +160,7 @@ inline int sign_192(const Homogeneous64& a, const Homogeneous64& b, const Homoge
   term(c.W, a, b, false);
   hi += lo >> 64;  // arithmetic shift: the floor
   lo = static_cast<std::uint64_t>(lo);
-  return hi != 0 ? (hi > 0) - (hi < 0) : lo != 0;
+  return hi != 0 ? (hi > 0 ? Sign::positive : Sign::negative) : (lo != 0 ? Sign::positive : Sign::zero);
 }
 
 /// Stage 4: the sign of D in 512 bits (unchecked is safe: |D| < 2^381).
@@ -168,21 +168,21 @@ using Int512 = boost::multiprecision::number<
     boost::multiprecision::cpp_int_backend<512, 512, boost::multiprecision::signed_magnitude,
                                            boost::multiprecision::unchecked, void>,
     boost::multiprecision::et_off>;
-[[gnu::noinline]] inline int sign_512(const Point2<SmallRational>& pa, const Point2<SmallRational>& pb,
+[[gnu::noinline]] inline Sign sign_512(const Point2<SmallRational>& pa, const Point2<SmallRational>& pb,
                                       const Point2<SmallRational>& pc) {
   Homogeneous a = homogeneous(pa), b = homogeneous(pb), c = homogeneous(pc);
   auto minor = [](const Homogeneous& p, const Homogeneous& q) {
     return Int512(p.X) * Int512(q.Y) - Int512(q.X) * Int512(p.Y);
   };
   Int512 d = Int512(a.W) * minor(b, c) - Int512(b.W) * minor(a, c) + Int512(c.W) * minor(a, b);
-  return d.sign();
+  return sign_from_int(d.sign());
 }
 
 }  // namespace filter_detail
 
-/// Orientation of (a, b, c) on SmallRational: +1 left turn, 0 collinear, -1
-/// right turn; the same answer as the generic orientation (vec2.hpp).
-inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
+/// Orientation of (a, b, c) on SmallRational: left_turn, collinear or
+/// right_turn; the same answer as the generic orientation (vec2.hpp).
+inline Orientation orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
                        const Point2<SmallRational>& c) {
   using namespace filter_detail;
   if (!(a.x.is_small() && a.y.is_small() && b.x.is_small() && b.y.is_small() && c.x.is_small() && c.y.is_small()))
@@ -194,7 +194,7 @@ inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRationa
     __int128 vx = static_cast<__int128>(c.x.small_num()) - a.x.small_num();
     __int128 vy = static_cast<__int128>(c.y.small_num()) - a.y.small_num();
     __int128 l = ux * vy, r = uy * vx;
-    return (l > r) - (l < r);
+    return l > r ? Orientation::left_turn : (l < r ? Orientation::right_turn : Orientation::collinear);
   }
   Homogeneous64 ha, hb, hc;
   if (homogeneous_below_2_62(a, ha) & homogeneous_below_2_62(b, hb) & homogeneous_below_2_62(c, hc))
@@ -203,8 +203,8 @@ inline int orientation(const Point2<SmallRational>& a, const Point2<SmallRationa
       exact_double_fraction(b.y) && exact_double_fraction(c.x) && exact_double_fraction(c.y)) {
     FilterInterval ax = enclose(a.x), ay = enclose(a.y);
     FilterInterval det = (enclose(b.x) - ax) * (enclose(c.y) - ay) - (enclose(b.y) - ay) * (enclose(c.x) - ax);
-    if (det.lo > 0) return 1;
-    if (det.hi < 0) return -1;
+    if (det.lo > 0) return Orientation::left_turn;
+    if (det.hi < 0) return Orientation::right_turn;
   }
   return sign_512(a, b, c);
 }

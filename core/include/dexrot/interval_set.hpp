@@ -36,13 +36,13 @@ struct Interval {
   friend bool operator==(const Interval& a, const Interval& b) { return a.lo == b.lo && a.hi == b.hi; }
 };
 
-/// x -> slope x + offset, slope = +1 or -1.
+/// x -> slope x + offset, slope positive (+1) or negative (-1).
 template <class FT>
 struct Isometry {
-  int slope = 1;
+  Sign slope = Sign::positive;
   RootSpan<FT> offset;
-  RootSpan<FT> operator()(const RootSpan<FT>& x) const { return (slope > 0 ? x : -x) + offset; }
-  Isometry inverse() const { return {slope, slope > 0 ? -offset : offset}; }
+  RootSpan<FT> operator()(const RootSpan<FT>& x) const { return (slope == Sign::positive ? x : -x) + offset; }
+  Isometry inverse() const { return {slope, slope == Sign::positive ? -offset : offset}; }
   /// (g after f)(x) = g(f(x)).
   friend Isometry then(const Isometry& f, const Isometry& g) { return {f.slope * g.slope, g(f.offset)}; }
   friend bool operator==(const Isometry& a, const Isometry& b) { return a.slope == b.slope && a.offset == b.offset; }
@@ -53,26 +53,26 @@ class IntervalOps {
  public:
   explicit IntervalOps(const RootBasis<FT>& basis) : b_(basis) {}
 
-  int cmp(const RootSpan<FT>& a, const RootSpan<FT>& c) const { return compare(b_, a, c); }
+  Comparison cmp(const RootSpan<FT>& a, const RootSpan<FT>& c) const { return compare(b_, a, c); }
 
   bool is_empty(const Interval<FT>& I) const {
     if (I.lo.infinite || I.hi.infinite) return false;
-    int c = cmp(I.lo.x, I.hi.x);
-    return c > 0 || (c == 0 && !(I.lo.closed && I.hi.closed));
+    Comparison c = cmp(I.lo.x, I.hi.x);
+    return c == Comparison::larger || (c == Comparison::equal && !(I.lo.closed && I.hi.closed));
   }
   /// Positive length (more than one point).
   bool has_length(const Interval<FT>& I) const {
     if (I.lo.infinite || I.hi.infinite) return true;
-    return cmp(I.lo.x, I.hi.x) < 0;
+    return cmp(I.lo.x, I.hi.x) == Comparison::smaller;
   }
   bool contains(const Interval<FT>& I, const RootSpan<FT>& x) const {
     if (!I.lo.infinite) {
-      int c = cmp(I.lo.x, x);
-      if (c > 0 || (c == 0 && !I.lo.closed)) return false;
+      Comparison c = cmp(I.lo.x, x);
+      if (c == Comparison::larger || (c == Comparison::equal && !I.lo.closed)) return false;
     }
     if (!I.hi.infinite) {
-      int c = cmp(x, I.hi.x);
-      if (c > 0 || (c == 0 && !I.hi.closed)) return false;
+      Comparison c = cmp(x, I.hi.x);
+      if (c == Comparison::larger || (c == Comparison::equal && !I.hi.closed)) return false;
     }
     return true;
   }
@@ -81,15 +81,15 @@ class IntervalOps {
   Bound<FT> max_lower(const Bound<FT>& a, const Bound<FT>& c) const {
     if (a.infinite) return c;
     if (c.infinite) return a;
-    int s = cmp(a.x, c.x);
-    if (s != 0) return s > 0 ? a : c;
+    Comparison s = cmp(a.x, c.x);
+    if (s != Comparison::equal) return s == Comparison::larger ? a : c;
     return {a.x, a.closed && c.closed, false};
   }
   Bound<FT> min_upper(const Bound<FT>& a, const Bound<FT>& c) const {
     if (a.infinite) return c;
     if (c.infinite) return a;
-    int s = cmp(a.x, c.x);
-    if (s != 0) return s < 0 ? a : c;
+    Comparison s = cmp(a.x, c.x);
+    if (s != Comparison::equal) return s == Comparison::smaller ? a : c;
     return {a.x, a.closed && c.closed, false};
   }
 
@@ -99,7 +99,7 @@ class IntervalOps {
 
   Interval<FT> image(const Interval<FT>& I, const Isometry<FT>& f) const {
     auto map = [&](const Bound<FT>& e) { return Bound<FT>{e.infinite ? RootSpan<FT>() : f(e.x), e.closed, e.infinite}; };
-    if (f.slope > 0) return {map(I.lo), map(I.hi)};
+    if (f.slope == Sign::positive) return {map(I.lo), map(I.hi)};
     return {map(I.hi), map(I.lo)};
   }
 
@@ -187,20 +187,20 @@ class SetOps : public IntervalOps<FT> {
   /// a starts strictly before c (as lower ends).
   bool lower_before(const Bound<FT>& a, const Bound<FT>& c) const {
     if (a.infinite || c.infinite) return a.infinite && !c.infinite;
-    int s = cmp(a.x, c.x);
-    return s < 0 || (s == 0 && a.closed && !c.closed);
+    Comparison s = cmp(a.x, c.x);
+    return s == Comparison::smaller || (s == Comparison::equal && a.closed && !c.closed);
   }
   /// a ends strictly before c (as upper ends).
   bool upper_before(const Bound<FT>& a, const Bound<FT>& c) const {
     if (a.infinite || c.infinite) return c.infinite && !a.infinite;
-    int s = cmp(a.x, c.x);
-    return s < 0 || (s == 0 && !a.closed && c.closed);
+    Comparison s = cmp(a.x, c.x);
+    return s == Comparison::smaller || (s == Comparison::equal && !a.closed && c.closed);
   }
   /// An interval ending at `hi` and one starting at `lo` (not before it) overlap or touch.
   bool joins(const Bound<FT>& hi, const Bound<FT>& lo) const {
     if (hi.infinite || lo.infinite) return true;
-    int s = cmp(lo.x, hi.x);
-    return s < 0 || (s == 0 && (hi.closed || lo.closed));
+    Comparison s = cmp(lo.x, hi.x);
+    return s == Comparison::smaller || (s == Comparison::equal && (hi.closed || lo.closed));
   }
 };
 

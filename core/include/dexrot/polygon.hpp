@@ -51,13 +51,13 @@ class ConvexPolygon {
 
   /// True iff p lies on the closed edge e_i.
   bool on_edge(std::size_t i, const Point2<FT>& p) const {
-    if (sign_of(cross(direction(i), p - vertex(i))) != 0) return false;
+    if (sign_of(cross(direction(i), p - vertex(i))) != Sign::zero) return false;
     FT s = edge_parameter(i, p);
-    return sign_of(s) >= 0 && sign_of(s - FT(1)) <= 0;
+    return sign_of(s) != Sign::negative && sign_of(s - FT(1)) != Sign::positive;
   }
 
   bool edges_parallel(std::size_t i, std::size_t j) const {
-    return sign_of(cross(direction(i), direction(j))) == 0;
+    return sign_of(cross(direction(i), direction(j))) == Sign::zero;
   }
 
   /// Throws bad_index unless 0 <= i < n.
@@ -77,12 +77,12 @@ class ConvexPolygon {
                                                     std::to_string((a + 1) % n) + " coincide");
     int left = 0, right = 0;
     for (std::size_t a = 0; a < n; ++a) {
-      int o = orientation(vertex(a), vertex(a + 1), vertex(a + 2));
-      if (o == 0)
+      Orientation o = orientation(vertex(a), vertex(a + 1), vertex(a + 2));
+      if (o == Orientation::collinear)
         throw InputError(ErrorCode::degenerate, "vertices " + std::to_string(a) + ", " +
                                                     std::to_string((a + 1) % n) + ", " +
                                                     std::to_string((a + 2) % n) + " are collinear");
-      (o > 0 ? left : right) += 1;
+      (o == Orientation::left_turn ? left : right) += 1;
     }
     if (left != 0 && right != 0) {
       check_distinct();
@@ -92,8 +92,8 @@ class ConvexPolygon {
     // the outline is a star (self-intersecting).
     std::size_t wraps = 0;
     for (std::size_t a = 0; a < n; ++a) {
-      int c = compare_arg(direction(a), direction(a + 1));
-      if ((left > 0 && c > 0) || (right > 0 && c < 0)) ++wraps;
+      Comparison c = compare_arg(direction(a), direction(a + 1));
+      if ((left > 0 && c == Comparison::larger) || (right > 0 && c == Comparison::smaller)) ++wraps;
     }
     if (wraps != 1) check_distinct();
     if (wraps != 1)

@@ -62,10 +62,10 @@ void check_region_indices(const ConvexPolygon<FT>& poly, long long i, long long 
 /// Intersects [lo, hi] with {s : 0 <= f0 + s f1 <= 1}; returns false when empty.
 template <class FT>
 bool clip_by_foot(FT& lo, FT& hi, const FT& f0, const FT& f1) {
-  int s1 = sign_of(f1);
-  if (s1 == 0) return sign_of(f0) >= 0 && sign_of(FT(f0 - 1)) <= 0;
+  Sign s1 = sign_of(f1);
+  if (s1 == Sign::zero) return sign_of(f0) != Sign::negative && sign_of(FT(f0 - 1)) != Sign::positive;
   FT a = -f0 / f1, b = (FT(1) - f0) / f1;  // f = 0 at a, f = 1 at b
-  if (s1 < 0) std::swap(a, b);
+  if (s1 == Sign::negative) std::swap(a, b);
   if (lo < a) lo = a;
   if (b < hi) hi = b;
   return !(hi < lo);

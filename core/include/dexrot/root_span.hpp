@@ -49,8 +49,8 @@ class RootBasis {
 
   /// sqrt(q) for rational q >= 0 as (class c, lambda) with sqrt(q) = lambda sqrt(r_c).
   std::pair<std::size_t, FT> add(const FT& q) {
-    if (sign_of(q) < 0) throw std::domain_error("RootBasis::add: negative radicand");
-    if (sign_of(q) == 0) return {0, FT(0)};
+    if (sign_of(q) == Sign::negative) throw std::domain_error("RootBasis::add: negative radicand");
+    if (sign_of(q) == Sign::zero) return {0, FT(0)};
     using boost::multiprecision::denominator;
     using boost::multiprecision::numerator;
     Int d = denominator(q);
@@ -71,34 +71,34 @@ class RootBasis {
   const Int& radicand(std::size_t c) const { return r_.at(c); }
 
   /// Exact sign of sum_c coeffs[c] sqrt(r_c) (missing coefficients are 0).
-  int sign(const std::vector<FT>& coeffs) const {
+  Sign sign(const std::vector<FT>& coeffs) const {
     int pos = 0, neg = 0;
     for (const FT& c : coeffs) {
-      int s = sign_of(c);
-      pos += s > 0;
-      neg += s < 0;
+      Sign s = sign_of(c);
+      pos += s == Sign::positive;
+      neg += s == Sign::negative;
     }
-    if (pos == 0 && neg == 0) return 0;
-    if (neg == 0) return 1;
-    if (pos == 0) return -1;
+    if (pos == 0 && neg == 0) return Sign::zero;
+    if (neg == 0) return Sign::positive;
+    if (pos == 0) return Sign::negative;
     if (coeffs.size() > r_.size()) throw std::logic_error("RootSpan: coefficient outside its basis");
     // Mixed signs: bracket. Nonzero by linear independence, so this ends.
     for (unsigned round = 0; round < 15; ++round) {  // up to 2^20 bits, then a loud logic_error (never a guess)
       FT lo(0), hi(0);
       for (std::size_t c = 0; c < coeffs.size(); ++c) {
-        const int s = sign_of(coeffs[c]);
-        if (s == 0) continue;
+        const Sign s = sign_of(coeffs[c]);
+        if (s == Sign::zero) continue;
         if (c == 0) {  // r_0 = 1: exact
           lo += coeffs[c];
           hi += coeffs[c];
           continue;
         }
         FT below(approx_[c], scale_), above(Int(approx_[c] + 1), scale_);
-        lo += coeffs[c] * (s > 0 ? below : above);
-        hi += coeffs[c] * (s > 0 ? above : below);
+        lo += coeffs[c] * (s == Sign::positive ? below : above);
+        hi += coeffs[c] * (s == Sign::positive ? above : below);
       }
-      if (sign_of(lo) > 0) return 1;
-      if (sign_of(hi) < 0) return -1;
+      if (sign_of(lo) == Sign::positive) return Sign::positive;
+      if (sign_of(hi) == Sign::negative) return Sign::negative;
       refine();
     }
     throw std::logic_error("RootSpan: sign refinement did not end (a nonzero value must separate)");
@@ -153,7 +153,7 @@ class RootSpan {
   }
   friend RootSpan operator-(const RootSpan& a, const RootSpan& b) { return a + (-b); }
   friend RootSpan operator*(const FT& s, const RootSpan& a) {
-    if (sign_of(s) == 0) return RootSpan();
+    if (sign_of(s) == Sign::zero) return RootSpan();
     RootSpan x = a;
     for (FT& v : x.c_) v *= s;
     return x;
@@ -168,8 +168,8 @@ class RootSpan {
     std::optional<FT> mu;
     for (std::size_t c = 0; c < std::max(x.c_.size(), unit.c_.size()); ++c) {
       FT a = x.coefficient(c), b = unit.coefficient(c);
-      if (sign_of(b) == 0) {
-        if (sign_of(a) != 0) return std::nullopt;
+      if (sign_of(b) == Sign::zero) {
+        if (sign_of(a) != Sign::zero) return std::nullopt;
         continue;
       }
       FT m = a / b;
@@ -179,16 +179,16 @@ class RootSpan {
     return mu;
   }
 
-  int sign(const RootBasis<FT>& basis) const { return basis.sign(c_); }
+  Sign sign(const RootBasis<FT>& basis) const { return basis.sign(c_); }
 
   /// Canonical text: "3", "2*sqrt(5)", "1/2 - 3/4*sqrt(7) + sqrt(2)".
   std::string text(const RootBasis<FT>& basis) const {
     if (c_.empty()) return "0";
     std::string out;
     for (std::size_t c = 0; c < c_.size(); ++c) {
-      const int s = sign_of(c_[c]);
-      if (s == 0) continue;
-      FT mag = s < 0 ? FT(-c_[c]) : c_[c];
+      const Sign s = sign_of(c_[c]);
+      if (s == Sign::zero) continue;
+      FT mag = s == Sign::negative ? FT(-c_[c]) : c_[c];
       std::string term;
       if (c == 0) {
         term = to_text(mag);
@@ -197,23 +197,23 @@ class RootSpan {
         term = mag == FT(1) ? root : to_text(mag) + "*" + root;
       }
       if (out.empty())
-        out = (s < 0 ? "-" : "") + term;
+        out = (s == Sign::negative ? "-" : "") + term;
       else
-        out += (s < 0 ? " - " : " + ") + term;
+        out += (s == Sign::negative ? " - " : " + ") + term;
     }
     return out;
   }
 
  private:
   void trim() {
-    while (!c_.empty() && sign_of(c_.back()) == 0) c_.pop_back();
+    while (!c_.empty() && sign_of(c_.back()) == Sign::zero) c_.pop_back();
   }
   std::vector<FT> c_;
 };
 
-/// a < b, a == b etc. through the basis.
+/// a < b, a == b etc. through the basis: the sign of a - b.
 template <class FT>
-int compare(const RootBasis<FT>& basis, const RootSpan<FT>& a, const RootSpan<FT>& b) {
+Comparison compare(const RootBasis<FT>& basis, const RootSpan<FT>& a, const RootSpan<FT>& b) {
   return (a - b).sign(basis);
 }
 

@@ -135,8 +135,8 @@ class SmallRational {
     return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
   }
 
-  /// -1, 0 or +1.
-  int sign() const { return big_ ? mpq_sgn(big_->backend().data()) : (n_ > 0) - (n_ < 0); }
+  /// negative, zero or positive.
+  Sign sign() const { return sign_from_int(big_ ? mpq_sgn(big_->backend().data()) : n_); }
   bool is_zero() const { return !big_ && n_ == 0; }
 
   friend std::ostream& operator<<(std::ostream& os, const SmallRational& x) { return os << x.text(); }
@@ -237,7 +237,7 @@ class SmallRational {
 static_assert(sizeof(long) == 8, "SmallRational moves values through GMP's long functions");
 
 /// sign_of (field.hpp) without a comparison against a stored zero.
-inline int sign_of(const SmallRational& x) { return x.sign(); }
+inline Sign sign_of(const SmallRational& x) { return x.sign(); }
 
 template <>
 inline std::string to_text<SmallRational>(const SmallRational& x) {

@@ -100,10 +100,10 @@ constexpr std::string_view condition_name(StepCondition c) {
 template <class FT>
 struct StepRotation {
   Vec2<FT> z;
-  int sense = 1;  ///< +1 ccw, -1 cw
+  Sign sense = Sign::positive;  ///< positive ccw, negative cw
   /// The signed exact angle in (-pi, pi).
   AngleValue<FT> angle() const {
-    if (sense > 0) return AngleValue<FT>::from_direction(z);
+    if (sense == Sign::positive) return AngleValue<FT>::from_direction(z);
     return -AngleValue<FT>::from_direction(Vec2<FT>(z.x, FT(-z.y)));
   }
 };
@@ -112,7 +112,7 @@ template <class FT>
 StepRotation<FT> step_rotation(const ConvexPolygon<FT>& poly, std::size_t j, std::size_t k) {
   Vec2<FT> a = -poly.outward_normal(j), b = poly.outward_normal(k);
   Vec2<FT> z{dot(a, b), cross(a, b)};  // b * conj(a)
-  return {z, sign_of(z.y) > 0 ? 1 : -1};
+  return {z, sign_of(z.y) == Sign::positive ? Sign::positive : Sign::negative};
 }
 
 /// One Lemma 5 step T -> T': its map on arc length and its conditions.
@@ -125,13 +125,13 @@ struct StepLink {
   IntervalSet<FT> lemma5_domain;                       ///< in_r2, positive_distance, lands_in_r2 only
   StepRotation<FT> rotation;
   Point2<FT> X;                                        ///< corner of lines e_j, e_k (body)
-  int side_j = 1, side_k = 1;                          ///< +1 when the edge lies at s >= s(X) on its line
+  Sign side_j = Sign::positive, side_k = Sign::positive;  ///< positive when the edge lies at s >= s(X) on its line
   FT sX_j, sX_k;                                       ///< edge parameters of X on e_j, e_k
 
   /// a = |X V| for V at sigma.
   RootSpan<FT> corner_distance(const RootSpan<FT>& sigma, const EdgeLengths<FT>& len) const {
     RootSpan<FT> x = sigma - sX_j * len.length(from.j);
-    return side_j > 0 ? x : -x;
+    return side_j == Sign::positive ? x : -x;
   }
 };
 
@@ -140,8 +140,8 @@ namespace detail {
 /// {s : 0 <= f0 + f1 s <= 1} as an interval of rationals scaled by L (arc length).
 template <class FT>
 Interval<FT> foot_condition(const FT& f0, const FT& f1, const RootSpan<FT>& L) {
-  if (sign_of(f1) == 0) {
-    bool ok = sign_of(f0) >= 0 && sign_of(FT(f0 - 1)) <= 0;
+  if (sign_of(f1) == Sign::zero) {
+    bool ok = sign_of(f0) != Sign::negative && sign_of(FT(f0 - 1)) != Sign::positive;
     if (ok) return Interval<FT>::everything();
     return Interval<FT>::closed(RootSpan<FT>(FT(1)), RootSpan<FT>(FT(0)));  // empty
   }
@@ -152,14 +152,14 @@ Interval<FT> foot_condition(const FT& f0, const FT& f1, const RootSpan<FT>& L) {
 
 /// Side of an edge on its line relative to a point of parameter sX outside the open edge.
 template <class FT>
-int edge_side(const FT& sX) {
-  return sign_of(sX) <= 0 ? 1 : -1;
+Sign edge_side(const FT& sX) {
+  return sign_of(sX) != Sign::positive ? Sign::positive : Sign::negative;
 }
 
 /// Direction w strictly inside the wedge from u to v (cross(u, v) != 0).
 template <class FT>
 bool strictly_between(const Vec2<FT>& u, const Vec2<FT>& w, const Vec2<FT>& v) {
-  int o = sign_of(cross(u, v));
+  Sign o = sign_of(cross(u, v));
   return sign_of(cross(u, w)) == o && sign_of(cross(w, v)) == o;
 }
 
@@ -184,11 +184,12 @@ StepLink<FT> make_step(const ConvexPolygon<FT>& poly, const EdgeLengths<FT>& len
   const RootSpan<FT> Xj = s.sX_j * Lj, Xk = s.sX_k * Lk;  // X in arc length on lines j, k
   // sigma' = Xk + side_k a,  a = side_j (sigma - Xj).
   s.map.slope = s.side_j * s.side_k;
-  s.map.offset = Xk - (s.map.slope > 0 ? Xj : -Xj);
+  s.map.offset = Xk - (s.map.slope == Sign::positive ? Xj : -Xj);
   using C = StepCondition;
   auto& cond = s.condition;
   cond[int(C::in_r2)] = Interval<FT>::closed(r2_from.lo * Lj, r2_from.hi * Lj);
-  cond[int(C::positive_distance)] = s.side_j > 0 ? Interval<FT>::above(Xj, false) : Interval<FT>::below(Xj, false);
+  cond[int(C::positive_distance)] =
+      s.side_j == Sign::positive ? Interval<FT>::above(Xj, false) : Interval<FT>::below(Xj, false);
   {  // foot of V = v_j + s d_j on e_l: f0 + f1 s
     Vec2<FT> dl = poly.direction(l);
     FT len2 = squared_length(dl);
@@ -199,10 +200,12 @@ StepLink<FT> make_step(const ConvexPolygon<FT>& poly, const EdgeLengths<FT>& len
   {  // a <= bound for each direction +-d_l strictly inside the wedge.
     IntervalOps<FT> ops(len.basis());
     Interval<FT> sweep = Interval<FT>::everything();
-    Vec2<FT> uj = FT(s.side_j) * poly.direction(j), uk = FT(s.side_k) * poly.direction(k), dl = poly.direction(l);
+    Vec2<FT> uj = FT(to_int(s.side_j)) * poly.direction(j), uk = FT(to_int(s.side_k)) * poly.direction(k),
+             dl = poly.direction(l);
     FT sXl = poly.edge_parameter(l, s.X);
     auto cap = [&](const RootSpan<FT>& bound) {  // a <= bound, a = side_j (sigma - Xj)
-      Interval<FT> I = s.side_j > 0 ? Interval<FT>::below(Xj + bound, true) : Interval<FT>::above(Xj - bound, true);
+      Interval<FT> I =
+          s.side_j == Sign::positive ? Interval<FT>::below(Xj + bound, true) : Interval<FT>::above(Xj - bound, true);
       sweep = ops.intersect(sweep, I);
     };
     if (detail::strictly_between(uj, dl, uk)) cap((FT(1) - sXl) * Ll);

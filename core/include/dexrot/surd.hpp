@@ -13,7 +13,7 @@
 //                     mix with anything; sqrt(8) and sqrt(2) are recognised as
 //                     one field); mixing two different fields throws
 //                     std::domain_error. Comparison works between ANY two surds.
-//   compare(x, y)     -1, 0, +1, exact, also for different radicands.
+//   compare(x, y)     smaller, equal, larger (sign.hpp), exact, also for different radicands.
 //   quadratic_roots   the real roots of A t^2 + B t + C = 0 as surds, ascending,
 //                     with multiplicity and the sign of the polynomial's slope.
 //   ExtendedSurd<FT>  a surd or -infinity / +infinity (a half-angle tangent
@@ -43,7 +43,7 @@ namespace dexrot {
 /// nullopt otherwise (also for x < 0).
 template <class FT>
 std::optional<FT> exact_sqrt(const FT& x) {
-  if (sign_of(x) < 0) return std::nullopt;
+  if (sign_of(x) == Sign::negative) return std::nullopt;
   using boost::multiprecision::denominator;
   using boost::multiprecision::numerator;
   auto n = numerator(x);
@@ -55,16 +55,22 @@ std::optional<FT> exact_sqrt(const FT& x) {
   return FT(rn, rd);
 }
 
+/// Sign of A + B from the signs sa, sb of the terms; when they are opposite
+/// the larger magnitude wins, decided by squares() = sign of A^2 - B^2.
+template <class Squares>
+Sign sign_of_sum(Sign sa, Sign sb, Squares squares) {
+  if (sb == Sign::zero) return sa;
+  if (sa == Sign::zero || sa == sb) return sb;
+  Sign c = squares();
+  return c == Sign::positive ? sa : (c == Sign::negative ? sb : Sign::zero);
+}
+
 /// Sign of a + b*sqrt(r) for r >= 0 (the one-root test).
 template <class FT>
-int sign_of_surd(const FT& a, const FT& b, const FT& r) {
-  int sa = sign_of(a);
-  int sb = sign_of(r) == 0 ? 0 : sign_of(b);
-  if (sb == 0) return sa;
-  if (sa == 0 || sa == sb) return sb;
-  // Opposite signs: the larger magnitude wins; compare a^2 with b^2 r.
-  int c = sign_of(FT(a * a - b * b * r));
-  return c > 0 ? sa : (c < 0 ? sb : 0);
+Sign sign_of_surd(const FT& a, const FT& b, const FT& r) {
+  Sign sa = sign_of(a);
+  Sign sb = sign_of(r) == Sign::zero ? Sign::zero : sign_of(b);
+  return sign_of_sum(sa, sb, [&] { return sign_of(FT(a * a - b * b * r)); });
 }
 
 template <class FT>
@@ -76,7 +82,7 @@ class Surd {
   /// a + b*sqrt(r). Throws std::domain_error for r < 0. Normalises: a rational
   /// square r (or b = 0 or r = 0) folds into the rational part.
   Surd(const FT& a, const FT& b, const FT& r) : a_(a), b_(b), r_(r) {
-    if (sign_of(r_) < 0) throw std::domain_error("Surd: negative radicand");
+    if (sign_of(r_) == Sign::negative) throw std::domain_error("Surd: negative radicand");
     normalise();
   }
 
@@ -84,14 +90,14 @@ class Surd {
   const FT& coefficient() const { return b_; }
   /// 0 for a rational value, else a non-square positive element of FT.
   const FT& radicand() const { return r_; }
-  bool is_rational() const { return sign_of(b_) == 0; }
+  bool is_rational() const { return sign_of(b_) == Sign::zero; }
   /// The value when it is rational.
   std::optional<FT> rational() const {
     if (is_rational()) return a_;
     return std::nullopt;
   }
 
-  int sign() const { return sign_of_surd(a_, b_, r_); }
+  Sign sign() const { return sign_of_surd(a_, b_, r_); }
   Surd conjugate() const { return raw(a_, FT(-b_), r_); }
 
   friend Surd operator-(const Surd& x) { return raw(FT(-x.a_), FT(-x.b_), x.r_); }
@@ -109,7 +115,7 @@ class Surd {
   friend Surd operator/(const Surd& x, const Surd& y) {
     // y != 0 in canonical form (r not a square) gives a^2 - b^2 r != 0.
     FT norm = y.a_ * y.a_ - y.b_ * y.b_ * y.r_;
-    if (sign_of(norm) == 0) throw std::domain_error("Surd: division by zero");
+    if (sign_of(norm) == Sign::zero) throw std::domain_error("Surd: division by zero");
     Surd q = x * y.conjugate();
     return raw(FT(q.a_ / norm), FT(q.b_ / norm), q.r_);
   }
@@ -118,28 +124,25 @@ class Surd {
   Surd& operator*=(const Surd& y) { return *this = *this * y; }
   Surd& operator/=(const Surd& y) { return *this = *this / y; }
 
-  /// -1, 0, +1 as x <, ==, > y. Exact for any two radicands.
-  friend int compare(const Surd& x, const Surd& y) {
+  /// smaller, equal, larger as x <, ==, > y. Exact for any two radicands.
+  friend Comparison compare(const Surd& x, const Surd& y) {
     // sign of p + q sqrt(r1) + w sqrt(r2)
     const FT p = x.a_ - y.a_;
     const FT& q = x.b_;
     const FT& r1 = x.r_;
     const FT w = -y.b_;
     const FT& r2 = y.r_;
-    int sA = sign_of_surd(p, q, r1);
-    int sB = sign_of(w) * sign_of(r2);
-    if (sB == 0) return sA;
-    if (sA == 0 || sA == sB) return sB;
+    Sign sA = sign_of_surd(p, q, r1);
+    Sign sB = sign_of(w) * sign_of(r2);
     // |A| vs |B|: A^2 - B^2 = (p^2 + q^2 r1 - w^2 r2) + 2 p q sqrt(r1)
-    int c = sign_of_surd(FT(p * p + q * q * r1 - w * w * r2), FT(2 * p * q), r1);
-    return c > 0 ? sA : (c < 0 ? sB : 0);
+    return sign_of_sum(sA, sB, [&] { return sign_of_surd(FT(p * p + q * q * r1 - w * w * r2), FT(2 * p * q), r1); });
   }
-  friend bool operator==(const Surd& x, const Surd& y) { return compare(x, y) == 0; }
-  friend bool operator!=(const Surd& x, const Surd& y) { return compare(x, y) != 0; }
-  friend bool operator<(const Surd& x, const Surd& y) { return compare(x, y) < 0; }
-  friend bool operator<=(const Surd& x, const Surd& y) { return compare(x, y) <= 0; }
-  friend bool operator>(const Surd& x, const Surd& y) { return compare(x, y) > 0; }
-  friend bool operator>=(const Surd& x, const Surd& y) { return compare(x, y) >= 0; }
+  friend bool operator==(const Surd& x, const Surd& y) { return compare(x, y) == Comparison::equal; }
+  friend bool operator!=(const Surd& x, const Surd& y) { return compare(x, y) != Comparison::equal; }
+  friend bool operator<(const Surd& x, const Surd& y) { return compare(x, y) == Comparison::smaller; }
+  friend bool operator<=(const Surd& x, const Surd& y) { return compare(x, y) != Comparison::larger; }
+  friend bool operator>(const Surd& x, const Surd& y) { return compare(x, y) == Comparison::larger; }
+  friend bool operator>=(const Surd& x, const Surd& y) { return compare(x, y) != Comparison::smaller; }
 
   /// "a", or "a + b*sqrt(r)" with lowest-terms rationals.
   std::string text() const {
@@ -155,7 +158,7 @@ class Surd {
     s.a_ = std::move(a);
     s.b_ = std::move(b);
     s.r_ = std::move(r);
-    if (sign_of(s.b_) == 0 || sign_of(s.r_) == 0) {
+    if (sign_of(s.b_) == Sign::zero || sign_of(s.r_) == Sign::zero) {
       s.b_ = 0;
       s.r_ = 0;
     }
@@ -163,7 +166,7 @@ class Surd {
   }
 
   void normalise() {
-    if (sign_of(b_) == 0 || sign_of(r_) == 0) {
+    if (sign_of(b_) == Sign::zero || sign_of(r_) == Sign::zero) {
       b_ = 0;
       r_ = 0;
       return;
@@ -180,7 +183,7 @@ class Surd {
     auto d = denominator(q);
     auto split = square_split(decltype(d)(numerator(q) * d));
     FT scale(split.root, d);
-    if (sign_of(b_) < 0) scale = -scale;
+    if (sign_of(b_) == Sign::negative) scale = -scale;
     if (split.core == 1) {  // r is a rational square: y = scale is rational
       a_ = a_ + scale;
       b_ = 0;
@@ -223,7 +226,7 @@ std::pair<FT, FT> bracket(const Surd<FT>& x, const FT& width) {
   if (x.is_rational()) return {x.rational_part(), x.rational_part()};
   const FT& r = x.radicand();
   FT b = x.coefficient();
-  FT abs_b = sign_of(b) < 0 ? FT(-b) : b;
+  FT abs_b = sign_of(b) == Sign::negative ? FT(-b) : b;
   FT lo(0), hi = r < FT(1) ? FT(1) : r;  // 0 <= sqrt(r) <= max(1, r)
   while (FT((hi - lo) * abs_b) > width) {
     FT mid = (lo + hi) / 2;
@@ -242,7 +245,7 @@ template <class FT>
 struct QuadraticRoot {
   Surd<FT> value;
   int multiplicity = 1;  ///< 1 or 2
-  int slope = 0;         ///< sign of the polynomial's derivative at the root (0 for a repeated root)
+  Sign slope = Sign::zero;  ///< sign of the polynomial's derivative at the root (zero for a repeated root)
 };
 
 /// The real roots of A t^2 + B t + C, ascending.
@@ -260,27 +263,27 @@ struct QuadraticRoots {
 template <class FT>
 QuadraticRoots<FT> quadratic_roots(const FT& A, const FT& B, const FT& C) {
   QuadraticRoots<FT> out;
-  if (sign_of(A) == 0) {
-    if (sign_of(B) == 0) {
-      out.identically_zero = sign_of(C) == 0;
+  if (sign_of(A) == Sign::zero) {
+    if (sign_of(B) == Sign::zero) {
+      out.identically_zero = sign_of(C) == Sign::zero;
       return out;
     }
     out.roots.push_back({Surd<FT>(FT(-C / B)), 1, sign_of(B)});
     return out;
   }
   FT D = B * B - 4 * A * C;
-  int sd = sign_of(D);
-  if (sd < 0) return out;
+  Sign sd = sign_of(D);
+  if (sd == Sign::negative) return out;
   FT centre = -B / (2 * A);
-  if (sd == 0) {
-    out.roots.push_back({Surd<FT>(centre), 2, 0});
+  if (sd == Sign::zero) {
+    out.roots.push_back({Surd<FT>(centre), 2, Sign::zero});
     return out;
   }
   // t = (-B + sigma sqrt(D)) / (2A) has slope 2 A t + B = sigma sqrt(D).
   FT h = FT(1) / (2 * A);
-  QuadraticRoot<FT> minus{Surd<FT>(centre, FT(-h), D), 1, -1};
-  QuadraticRoot<FT> plus{Surd<FT>(centre, h, D), 1, +1};
-  if (sign_of(A) > 0) {
+  QuadraticRoot<FT> minus{Surd<FT>(centre, FT(-h), D), 1, Sign::negative};
+  QuadraticRoot<FT> plus{Surd<FT>(centre, h, D), 1, Sign::positive};
+  if (sign_of(A) == Sign::positive) {
     out.roots.push_back(minus);
     out.roots.push_back(plus);
   } else {
@@ -303,14 +306,14 @@ struct ExtendedSurd {
   ExtendedSurd(Surd<FT> v) : kind(Kind::finite), value(std::move(v)) {}  // NOLINT
   static ExtendedSurd plus_infinity() { return ExtendedSurd(Kind::plus_infinity); }
   static ExtendedSurd minus_infinity() { return ExtendedSurd(Kind::minus_infinity); }
-  /// +inf for sign > 0, -inf for sign < 0.
-  static ExtendedSurd infinity(int sign) { return sign > 0 ? plus_infinity() : minus_infinity(); }
+  /// +inf for a positive sign, -inf for a negative one.
+  static ExtendedSurd infinity(Sign sign) { return sign == Sign::positive ? plus_infinity() : minus_infinity(); }
 
   bool is_finite() const { return kind == Kind::finite; }
   bool is_infinite() const { return kind != Kind::finite; }
-  int sign() const {
-    if (kind == Kind::plus_infinity) return 1;
-    if (kind == Kind::minus_infinity) return -1;
+  Sign sign() const {
+    if (kind == Kind::plus_infinity) return Sign::positive;
+    if (kind == Kind::minus_infinity) return Sign::negative;
     return value.sign();
   }
 
@@ -319,16 +322,16 @@ struct ExtendedSurd {
     if (x.kind == Kind::minus_infinity) return plus_infinity();
     return ExtendedSurd(-x.value);
   }
-  friend int compare(const ExtendedSurd& x, const ExtendedSurd& y) {
+  friend Comparison compare(const ExtendedSurd& x, const ExtendedSurd& y) {
     auto rank = [](Kind k) { return k == Kind::minus_infinity ? -1 : (k == Kind::plus_infinity ? 1 : 0); };
     int rx = rank(x.kind), ry = rank(y.kind);
-    if (rx != ry) return rx < ry ? -1 : 1;
-    if (rx != 0) return 0;
+    if (rx != ry) return dexrot::compare(rx, ry);
+    if (rx != 0) return Comparison::equal;
     return compare(x.value, y.value);
   }
-  friend bool operator==(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) == 0; }
-  friend bool operator!=(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) != 0; }
-  friend bool operator<(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) < 0; }
+  friend bool operator==(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) == Comparison::equal; }
+  friend bool operator!=(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) != Comparison::equal; }
+  friend bool operator<(const ExtendedSurd& x, const ExtendedSurd& y) { return compare(x, y) == Comparison::smaller; }
 
   std::string text() const {
     if (kind == Kind::plus_infinity) return "+inf";

@@ -186,8 +186,10 @@ std::optional<CycleCertificate<FT>> find_cycle_certificate(const StepGraph<FT>& 
         Isometry<FT> f = then(to_here, L.map);
         path.push_back(li);
         if (b == s) {
-          Interval<FT> J = f.slope > 0 ? (f.offset.is_zero() ? d2 : Interval<FT>::closed(RootSpan<FT>(FT(1)), RootSpan<FT>(FT(0))))
-                                       : iops.intersect(d2, iops.image(d2, f));
+          Interval<FT> J =
+              f.slope == Sign::positive
+                  ? (f.offset.is_zero() ? d2 : Interval<FT>::closed(RootSpan<FT>(FT(1)), RootSpan<FT>(FT(0))))
+                  : iops.intersect(d2, iops.image(d2, f));
           if (!iops.is_empty(J) && (!best || (!best->positive_length && iops.has_length(J)))) {
             CycleCertificate<FT> c;
             c.links = path;
@@ -222,7 +224,7 @@ std::optional<CycleCertificate<FT>> find_cycle_certificate(const StepGraph<FT>& 
       return false;
     };
     on_path[s] = true;
-    dfs(s, Isometry<FT>{1, {}}, Interval<FT>::everything());
+    dfs(s, Isometry<FT>{Sign::positive, {}}, Interval<FT>::everything());
     on_path[s] = false;
   }
   if (complete) *complete = !out_of_budget || (best && best->positive_length);
@@ -443,7 +445,7 @@ std::optional<LemmaChain<FT>> find_lemma5_chain(const StepGraph<FT>& g, std::siz
       return false;
     };
     on_path[s] = true;
-    dfs(s, Isometry<FT>{1, {}}, g.nodes()[s].W0.parts.front());
+    dfs(s, Isometry<FT>{Sign::positive, {}}, g.nodes()[s].W0.parts.front());
     on_path[s] = false;
   }
   if (complete) *complete = found.has_value() || !out;

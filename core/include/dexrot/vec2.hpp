@@ -57,9 +57,9 @@ Vec2<FT> perp_ccw(const Vec2<FT>& a) {
   return {-a.y, a.x};
 }
 
-/// Orientation of (a, b, c): +1 left turn, 0 collinear, -1 right turn.
+/// Orientation of (a, b, c): left_turn, collinear or right_turn (CGAL's orientation).
 template <class FT>
-int orientation(const Point2<FT>& a, const Point2<FT>& b, const Point2<FT>& c) {
+Orientation orientation(const Point2<FT>& a, const Point2<FT>& b, const Point2<FT>& c) {
   return sign_of(cross(b - a, c - a));
 }
 
@@ -111,11 +111,12 @@ template <class FT>
 bool is_concurrent(const Line2<FT>& a, const Line2<FT>& b, const Line2<FT>& c) {
   // Concurrent iff the determinant vanishes and at least two of them meet.
   FT det = concurrency_determinant(a, b, c);
-  if (sign_of(det) != 0) return false;
-  bool ab = sign_of(cross(a.dir, b.dir)) != 0, ac = sign_of(cross(a.dir, c.dir)) != 0,
-       bc = sign_of(cross(b.dir, c.dir)) != 0;
+  if (sign_of(det) != Sign::zero) return false;
+  bool ab = sign_of(cross(a.dir, b.dir)) != Sign::zero, ac = sign_of(cross(a.dir, c.dir)) != Sign::zero,
+       bc = sign_of(cross(b.dir, c.dir)) != Sign::zero;
   if (!ab && !ac && !bc) {  // all parallel: concurrent only if identical
-    return sign_of(cross(a.dir, b.point - a.point)) == 0 && sign_of(cross(a.dir, c.point - a.point)) == 0;
+    return sign_of(cross(a.dir, b.point - a.point)) == Sign::zero &&
+           sign_of(cross(a.dir, c.point - a.point)) == Sign::zero;
   }
   return true;
 }

@@ -68,10 +68,10 @@ std::vector<std::string> polygon_degeneracies(const ConvexPolygon<Q>& poly) {
   const std::size_t n = poly.size();
   bool right = false, parallel = false, perpendicular = false;
   for (std::size_t a = 0; a < n; ++a) {
-    right = right || sign_of(dot(poly.direction(a), poly.direction(a + 1))) == 0;
+    right = right || sign_of(dot(poly.direction(a), poly.direction(a + 1))) == Sign::zero;
     for (std::size_t b = a + 1; b < n; ++b) {
       parallel = parallel || poly.edges_parallel(a, b);
-      perpendicular = perpendicular || sign_of(dot(poly.direction(a), poly.direction(b))) == 0;
+      perpendicular = perpendicular || sign_of(dot(poly.direction(a), poly.direction(b))) == Sign::zero;
     }
   }
   if (right) out.push_back("right angle");
@@ -120,6 +120,6 @@ std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const Cyc
   return out;
 }
 
-bool in_unit_interval(const Q& s) { return sign_of(s) >= 0 && sign_of(s - 1) <= 0; }
+bool in_unit_interval(const Q& s) { return sign_of(s) != Sign::negative && sign_of(s - 1) != Sign::positive; }
 
 }  // namespace dexrot::claims

@@ -125,19 +125,19 @@ Outcome check_regions(const json& q) {
   const auto& r = *ra.r;
   const auto& poly = ra.poly;
   Vec2<Q> di = poly.direction(r.i), dk = poly.direction(r.k);
-  bool perp = sign_of(dot(r.V1 - r.U1, di)) == 0 && sign_of(dot(r.V2 - r.U2, di)) == 0 &&
-              sign_of(dot(r.W1 - r.V1, dk)) == 0 && sign_of(dot(r.W2 - r.V2, dk)) == 0;
+  bool perp = sign_of(dot(r.V1 - r.U1, di)) == Sign::zero && sign_of(dot(r.V2 - r.U2, di)) == Sign::zero &&
+              sign_of(dot(r.W1 - r.V1, dk)) == Sign::zero && sign_of(dot(r.W2 - r.V2, dk)) == Sign::zero;
   bool on_edges = poly.on_edge(r.i, r.U1) && poly.on_edge(r.i, r.U2) && poly.on_edge(r.j, r.V1) &&
                   poly.on_edge(r.j, r.V2) && poly.on_edge(r.k, r.W1) && poly.on_edge(r.k, r.W2);
   bool v1_nearer = squared_length(r.V1 - poly.vertex(r.j)) < squared_length(r.V2 - poly.vertex(r.j));
   auto maximal_end = [&](const Q& s, int outward) {
-    if ((outward < 0 && sign_of(s) == 0) || (outward > 0 && s == 1)) return true;  // the end of e_j itself
+    if ((outward < 0 && sign_of(s) == Sign::zero) || (outward > 0 && s == 1)) return true;  // the end of e_j itself
     Q eps = (r.r2.hi - r.r2.lo) / 1024;
     Q beyond = s + (outward > 0 ? eps : Q(-eps));
     if (outward < 0 && beyond < 0) beyond = Q(0);
     if (outward > 0 && beyond > 1) beyond = Q(1);
     auto [a, b] = foot_parameters(poly, ra.t, poly.edge_point(r.j, s));
-    bool tight = sign_of(a) == 0 || a == 1 || sign_of(b) == 0 || b == 1;
+    bool tight = sign_of(a) == Sign::zero || a == 1 || sign_of(b) == Sign::zero || b == 1;
     return tight && !in_r2(poly, ra.t, beyond);
   };
   bool maximal = maximal_end(r.r2.lo, -1) && maximal_end(r.r2.hi, +1);
@@ -145,7 +145,7 @@ Outcome check_regions(const json& q) {
                   {{"r2", {to_json(r.r2.lo), to_json(r.r2.hi)}}, {"perpendicular", perp}, {"on_edges", on_edges},
                    {"V1_nearer_vj", v1_nearer}, {"maximal", maximal},
                    {"oracle", {{"exists", true}, {"r2", json::array({to_json(r.V1), to_json(r.V2)})}}}});
-  o.tags.push_back(sign_of(r.r2.lo) > 0 || r.r2.hi < 1 ? "clipped" : "whole edge");
+  o.tags.push_back(sign_of(r.r2.lo) == Sign::positive || r.r2.hi < 1 ? "clipped" : "whole edge");
   return o;
 }
 
@@ -177,9 +177,9 @@ bool acute_pair(const ConvexPolygon<Q>& poly, std::size_t i, std::size_t j) {
   if (poly.edges_parallel(i, j)) return false;
   Pt X = intersect(poly.edge_line(i), poly.edge_line(j));
   auto ray = [&](std::size_t e) {
-    return sign_of(poly.edge_parameter(e, X)) <= 0 ? poly.direction(e) : Vec2<Q>(-poly.direction(e));
+    return sign_of(poly.edge_parameter(e, X)) != Sign::positive ? poly.direction(e) : Vec2<Q>(-poly.direction(e));
   };
-  return sign_of(dot(ray(i), ray(j))) > 0;
+  return sign_of(dot(ray(i), ray(j))) == Sign::positive;
 }
 
 enum class AcuteReading { ordered_some_k, ordered_every_k, unordered_some_k, corner_some_k };
@@ -253,10 +253,10 @@ Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
   Pt P = foot(V, poly.edge_line(std::size_t(i))), W = foot(V, poly.edge_line(std::size_t(k)));
   Vec2<Q> a = -poly.outward_normal(std::size_t(i)), b = -poly.outward_normal(std::size_t(j)),
           c = -poly.outward_normal(std::size_t(k));
-  bool concurrent = sign_of(cross(a, V - P)) == 0 && sign_of(cross(c, V - W)) == 0;
+  bool concurrent = sign_of(cross(a, V - P)) == Sign::zero && sign_of(cross(c, V - W)) == Sign::zero;
   Q D = cross(a, b);
   Q alpha = cross(Vec2<Q>(-c), b) / D, beta = cross(a, Vec2<Q>(-c)) / D;
-  const bool compressive = concurrent && sign_of(alpha) >= 0 && sign_of(beta) >= 0;
+  const bool compressive = concurrent && sign_of(alpha) != Sign::negative && sign_of(beta) != Sign::negative;
   // The corrected statement: compressive iff e_i, e_j, e_k bound a triangle
   // containing the polygon (their normals positively span), decided by the
   // independent code of containing.hpp.
@@ -268,11 +268,13 @@ Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
                    {"containing_triangle", containing},
                    {"oracle", {{"exists", true}, {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}}}}});
   o.tags.push_back(containing ? "containing triple" : "not a containing triple");
-  o.tags.push_back(sign_of(alpha) < 0 ? "P would pull" : sign_of(beta) < 0 ? "V would pull" : "compressive");
+  o.tags.push_back(sign_of(alpha) == Sign::negative  ? "P would pull"
+                   : sign_of(beta) == Sign::negative ? "V would pull"
+                                                     : "compressive");
   std::vector<std::string> deg = polygon_degeneracies(poly);
   if (P == V || V == W) deg.push_back("two fingers coincide");
   if (lambda == 0 || lambda == 1) deg.push_back("start at an end of r2");
-  if (sign_of(alpha) == 0 || sign_of(beta) == 0) deg.push_back("a zero reaction");
+  if (sign_of(alpha) == Sign::zero || sign_of(beta) == Sign::zero) deg.push_back("a zero reaction");
   mark_degeneracies(o, deg);
   return o;
 }
@@ -327,30 +329,30 @@ Outcome check_push_motion(const json& q, PushReading reading) {
   // The turning points: where X G_b points along +d_k or -d_k, the first one
   // reached turning in `sense`; half a turn later the other.
   const AngleValue<Q> d_plus = turn_between(v0, d, sense), d_minus = turn_between(v0, -d, sense);
-  const bool plus_first = compare(d_plus, d_minus) <= 0;
+  const bool plus_first = compare(d_plus, d_minus) != Comparison::larger;
   const AngleValue<Q>& turning = plus_first ? d_plus : d_minus;
-  const bool at_start = compare(turning, AngleValue<Q>::zero()) == 0;
+  const bool at_start = compare(turning, AngleValue<Q>::zero()) == Comparison::equal;
   // The turning point after the start (when the start itself is one, the next is half a turn on).
   const AngleValue<Q>& next = at_start ? (plus_first ? d_minus : d_plus) : turning;
-  const int vs_block = compare(next, block);
+  const Comparison vs_block = compare(next, block);
   // Samples: s_M at the start, at a rational t before the block and (when the
   // motion goes on monotonically) at a rational t after it.
   const Surd<Q>& tb = ev->t.value;
   const Q s0 = tracking_state(g, k, start).s_M;
   const Q t_before = rational_short_of(tb, 40), s_before = tracking_state(g, k, g.pose_at(t_before)).s_M;
-  const int dir = sign_of(Q(s_before - s0));  // the way s_M moves before the block
+  const Sign dir = sign_of(Q(s_before - s0));  // the way s_M moves before the block
   json witness = {{"theta_block", to_json(block)}, {"theta_turning", to_json(next)},
                   {"turning_direction", to_json(plus_first ? d : Vec2<Q>(-d))},
                   {"samples", {{{"t", "0"}, {"sM", to_json(s0)}}, {{"t", to_json(t_before)}, {"sM", to_json(s_before)}}}},
                   {"oracle", event_json(*ev)}};
   std::string stability_tag;
-  if (vs_block > 0) {
+  if (vs_block == Comparison::larger) {
     // No turning point up to the block: s_M must move strictly one way.
-    if (dir == 0) throw std::logic_error("push_motion: s_M constant before the block");
+    if (dir == Sign::zero) throw std::logic_error("push_motion: s_M constant before the block");
     // Stability (Corollary 2.1): a pusher displaced along +d_k from M turns the
     // body counterclockwise (torque |d_k|^2 > 0), so the foot follows it iff
     // s_M increases with the signed counterclockwise angle.
-    const bool stable = dir == (sense == Sense::ccw ? 1 : -1);
+    const bool stable = dir == sense_sign(sense);
     witness["stable"] = stable;
     stability_tag = stable ? "driven stably" : "unstable equilibrium";
     // After the block, until the turning point: a rational t past it with every contact on its edge.
@@ -360,19 +362,21 @@ Outcome check_push_motion(const json& q, PushReading reading) {
       const Pose<Q> pose = g.pose_at(t_after);
       const Q sM = tracking_state(g, k, pose).s_M;
       const Q sP = poly.edge_parameter(g.i(), pose.to_body(g.P())), sQ = poly.edge_parameter(g.j(), pose.to_body(g.Q()));
-      auto inside = [](const Q& x) { return sign_of(x) > 0 && sign_of(Q(x - 1)) < 0; };
+      auto inside = [](const Q& x) { return sign_of(x) == Sign::positive && sign_of(Q(x - 1)) == Sign::negative; };
       const AngleValue<Q> a_after = AngleValue<Q>::from_half_tangent(t_after);
       const AngleValue<Q> turned = sense == Sense::ccw ? a_after : -a_after;
-      if (!(inside(sP) && inside(sQ) && inside(sM) && compare(turned, next) < 0)) continue;
+      if (!(inside(sP) && inside(sQ) && inside(sM) && compare(turned, next) == Comparison::smaller)) continue;
       if (sign_of(Q(sM - s_before)) != dir) throw std::logic_error("push_motion: s_M turned between samples");
       found = true;
       witness["samples"].push_back({{"t", to_json(t_after)}, {"sM", to_json(sM)}, {"sP", to_json(sP)}, {"sQ", to_json(sQ)}});
     }
     witness["continues_past_block"] = found;
   }
-  bool holds = reading == PushReading::moves_before ? vs_block >= 0 : vs_block == 0;
+  bool holds = reading == PushReading::moves_before ? vs_block != Comparison::smaller : vs_block == Comparison::equal;
   Outcome o = met(holds, witness);
-  o.tags.push_back(vs_block < 0 ? "turns before the block" : vs_block == 0 ? "turns at the block" : "monotone past the block");
+  o.tags.push_back(vs_block == Comparison::smaller ? "turns before the block"
+                   : vs_block == Comparison::equal ? "turns at the block"
+                                                   : "monotone past the block");
   o.tags.push_back(std::string("first event ") + std::string(event_name(ev->kind)));
   if (!stability_tag.empty()) o.tags.push_back(stability_tag);
   std::vector<std::string> deg = contact_degeneracies(poly, {g.P(), g.Q()});
@@ -455,9 +459,10 @@ Outcome check_l3(const json& q, L3Reading reading) {
   if (acute && (kB != AngleKind::acute || kC != AngleKind::acute))
     return not_met("the triangle is not acute");
   Q sP = poly.edge_parameter(0, g.P()), sQ = poly.edge_parameter(2, g.Q());
-  if (!(sign_of(sP) > 0 && sP < 1 && sign_of(sQ) > 0 && sQ < 1)) return not_met("P or Q not strictly inside its edge");
+  if (!(sign_of(sP) == Sign::positive && sP < 1 && sign_of(sQ) == Sign::positive && sQ < 1))
+    return not_met("P or Q not strictly inside its edge");
   Q sM = tracking_state(g, 1, g.pose_at(Q(0))).s_M;
-  if (!(sign_of(sM) > 0 && sM < 1)) return not_met("the tracking finger is not strictly inside BC");
+  if (!(sign_of(sM) == Sign::positive && sM < 1)) return not_met("the tracking finger is not strictly inside BC");
   Q PQ2 = squared_length(g.Q() - g.P());
   Q hB2 = squared_distance(B, poly.edge_line(2)), hC2 = squared_distance(C, poly.edge_line(0));
   Sense sense = io::sense_field(q);
@@ -667,7 +672,7 @@ Vec2<Q> sector_angle(const ConvexPolygon<Q>& poly, std::size_t a, std::size_t b)
   Pt X = intersect(poly.edge_line(a), poly.edge_line(b));
   auto mid = [&](std::size_t e) { return (poly.vertex(e) + poly.vertex(e + 1)) / Q(2); };
   Vec2<Q> ra = mid(a) - X, rb = mid(b) - X;
-  if (sign_of(cross(ra, rb)) < 0) std::swap(ra, rb);
+  if (sign_of(cross(ra, rb)) == Sign::negative) std::swap(ra, rb);
   return {dot(ra, rb), cross(ra, rb)};  // rb * conj(ra)
 }
 

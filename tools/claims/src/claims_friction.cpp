@@ -46,8 +46,8 @@ json edge_contacts(Source& src, const ConvexPolygon<Q>& poly, std::size_t count)
 std::optional<Q> boundary_mu(const PointContact<Q>& from, const Point2<Q>& to) {
   Vec2<Q> d = to - from.point;
   Q a = dot(d, from.push), b = dot(d, perp_ccw(from.push));
-  if (sign_of(a) <= 0) return std::nullopt;
-  return sign_of(b) < 0 ? Q(-b / a) : Q(b / a);
+  if (sign_of(a) != Sign::positive) return std::nullopt;
+  return sign_of(b) == Sign::negative ? Q(-b / a) : Q(b / a);
 }
 
 /// Two fingers with their own mu; one case in two puts a mu exactly at (or a
@@ -62,7 +62,7 @@ json two_finger_query(Source& src) {
     std::size_t which = src.pick(2);
     if (auto b = boundary_mu(c[which], c[1 - which].point)) {
       Q m = *b + Q(static_cast<long>(src.range(-1, 1))) / Q(100);
-      if (sign_of(m) >= 0) (which == 0 ? mu1 : mu2) = m;
+      if (sign_of(m) != Sign::negative) (which == 0 ? mu1 : mu2) = m;
       if (src.coin()) (which == 0 ? mu2 : mu1) = Q(10);  // the other cone wide open
     }
   }
@@ -115,8 +115,8 @@ std::string disagreement(const std::vector<PointContact<Q>>& c, const CriticalFr
   bool expected = false;
   if (r.kind != Kind::none) {
     RealRoot<Q> at = RealRoot<Q>::rational(mu), star = r.mu_star;
-    int cmp = compare(at, star);
-    expected = cmp > 0 || (cmp == 0 && r.force_closure_at_mu_star);
+    Comparison cmp = compare(at, star);
+    expected = cmp == Comparison::larger || (cmp == Comparison::equal && r.force_closure_at_mu_star);
   }
   if (fc == expected) return "";
   return "force closure at mu = " + to_json(mu).get<std::string>() + " is " + (fc ? "true" : "false");
@@ -140,18 +140,18 @@ std::vector<Q> probes(const CriticalFriction<Q>& r) {
   RealRoot<Q> m = r.mu_star;
   m.refine_to(Q(1) / Q(1 << 16));
   for (const Q& x : {m.lo, m.hi, Q(m.lo - Q(1) / Q(1000)), Q(m.hi + Q(1) / Q(1000))})
-    if (sign_of(x) >= 0) out.push_back(x);
+    if (sign_of(x) != Sign::negative) out.push_back(x);
   return out;
 }
 
 std::string mu_bin(const CriticalFriction<Q>& r) {
   if (r.kind == Kind::none) return "mu* none";
   RealRoot<Q> m = r.mu_star;
-  if (m.exact && sign_of(m.lo) == 0) return "mu* = 0";
+  if (m.exact && sign_of(m.lo) == Sign::zero) return "mu* = 0";
   for (const auto& [p, q, name] : std::vector<std::tuple<int, int, const char*>>{
            {1, 10, "0 < mu* <= 1/10"}, {1, 2, "1/10 < mu* <= 1/2"}, {1, 1, "1/2 < mu* <= 1"}, {3, 1, "1 < mu* <= 3"}}) {
     RealRoot<Q> bound = RealRoot<Q>::rational(Q(p) / Q(q));
-    if (compare(m, bound) <= 0) return name;
+    if (compare(m, bound) != Comparison::larger) return name;
   }
   return "mu* > 3";
 }
@@ -168,9 +168,9 @@ Outcome check_two_finger(const json& q) {
   o.tags.push_back(fc ? "force closure" : "not force closure");
   for (std::size_t a = 0; a < 2; ++a) {
     auto b = boundary_mu(f.contacts[a], f.contacts[1 - a].point);
-    if (b && *b == f.mu[a] && sign_of(f.mu[a]) > 0) o.tags.push_back("mu at its boundary");
+    if (b && *b == f.mu[a] && sign_of(f.mu[a]) == Sign::positive) o.tags.push_back("mu at its boundary");
   }
-  if (sign_of(f.mu[0]) == 0 || sign_of(f.mu[1]) == 0) o.tags.push_back("a frictionless finger");
+  if (sign_of(f.mu[0]) == Sign::zero || sign_of(f.mu[1]) == Sign::zero) o.tags.push_back("a frictionless finger");
   return o;
 }
 
@@ -193,7 +193,7 @@ Outcome check_monotone(const json& q) {
       why = "the sign-only test disagrees at mu = " + to_json(mu).get<std::string>();
     previous = fc;
   }
-  bool positive = r.kind != Kind::none && !(r.mu_star.exact && sign_of(r.mu_star.lo) == 0);
+  bool positive = r.kind != Kind::none && !(r.mu_star.exact && sign_of(r.mu_star.lo) == Sign::zero);
   if (why.empty() && positive && r.force_closure_at_mu_star) why = "force closure at a positive mu*";
   Outcome o = met(why.empty(), {{"critical", critical_json(r)}, {"oracle", critical_json(r)}});
   if (!why.empty()) o.witness["why"] = why;
@@ -227,9 +227,9 @@ Outcome check_grip_with_friction(const json& q) {
   if (r.kind == Kind::algebraic) o.tags.push_back("mu* algebraic");
   // Do the three normal forces alone positively span the plane (the
   // forces-only reading of section 1.1)? Then a pure moment is all friction must add.
-  const int s1 = sign_of(cross(c[0].push, c[1].push)), s2 = sign_of(cross(c[1].push, c[2].push)),
-            s3 = sign_of(cross(c[2].push, c[0].push));
-  const bool span = s1 != 0 && s1 == s2 && s2 == s3;
+  const Sign s1 = sign_of(cross(c[0].push, c[1].push)), s2 = sign_of(cross(c[1].push, c[2].push)),
+             s3 = sign_of(cross(c[2].push, c[0].push));
+  const bool span = s1 != Sign::zero && s1 == s2 && s2 == s3;
   if (bin != "mu* none")
     o.tags.push_back(std::string(span ? "normals span the plane" : "normals do not span") +
                      (bin == "mu* = 0" ? ", mu* = 0" : ", mu* > 0"));
@@ -250,7 +250,7 @@ Outcome check_frictionless_limit(const json& q) {
   bool fc = is_force_closure(f.contacts);
   bool fc_mu = is_force_closure(f.contacts, f.mu);
   CriticalFriction<Q> r = critical_friction(f.contacts);
-  bool star_zero_closed = r.kind == Kind::rational && sign_of(r.mu_star.lo) == 0 && r.force_closure_at_mu_star;
+  bool star_zero_closed = r.kind == Kind::rational && sign_of(r.mu_star.lo) == Sign::zero && r.force_closure_at_mu_star;
   Outcome o = met(with_mu == without && fc == fc_mu && star_zero_closed == fc,
                   {{"answer_with_mu", with_mu}, {"answer_without", without}, {"force_closure", fc},
                    {"oracle", {{"force_closure", fc}}}});

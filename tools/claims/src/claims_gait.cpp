@@ -79,8 +79,8 @@ bool steps_vanish(const json& steps) {
   for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
     AngleValue<Q> r = angle_from(it->at("rotation"));
     if (r == AngleValue<Q>::zero()) continue;
-    AngleValue<Q> mag = compare(r, AngleValue<Q>::zero()) < 0 ? -r : r;
-    return compare(mag, AngleValue<Q>::from_half_tangent(Q(1, 1 << 20))) < 0;
+    AngleValue<Q> mag = compare(r, AngleValue<Q>::zero()) == Comparison::smaller ? -r : r;
+    return compare(mag, AngleValue<Q>::from_half_tangent(Q(1, 1 << 20))) == Comparison::smaller;
   }
   return false;
 }
@@ -147,7 +147,7 @@ Outcome check_gait(const json& q, GaitReading reading) {
     return not_met("the start is not a grip");
   Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
   AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
-  Sense want = compare(request, AngleValue<Q>::zero()) < 0 ? Sense::cw : Sense::ccw;
+  Sense want = compare(request, AngleValue<Q>::zero()) == Comparison::smaller ? Sense::cw : Sense::ccw;
   json answer;
   if (is_slip(reading)) {
     // Step 2 of the algorithm: the pusher starts in equilibrium, at the foot of G on its edge.
@@ -190,9 +190,9 @@ Outcome check_gait(const json& q, GaitReading reading) {
   }
   bool reached = answer.at("reached").get<bool>();
   AngleValue<Q> total = angle_from(answer.at("total"));
-  int cmp = compare(total, request);
-  bool enough = want == Sense::ccw ? cmp >= 0 : cmp <= 0;
-  if (reading == GaitReading::exact_acute || is_slip(reading)) enough = cmp == 0;
+  Comparison cmp = compare(total, request);
+  bool enough = want == Sense::ccw ? cmp != Comparison::smaller : cmp != Comparison::larger;
+  if (reading == GaitReading::exact_acute || is_slip(reading)) enough = cmp == Comparison::equal;
   bool holds = problem.empty() && reached && enough;
   json witness = {{"steps", steps.size()},
                   {"problem", problem},
@@ -265,7 +265,7 @@ PolygonGait polygon_gait(const std::vector<Pt>& verts, std::size_t which, const 
   for (std::size_t e : ss.edges) seq.push_back(edge_of[e]);
   AngleValue<Q> request = AngleValue<Q>::zero();
   request.turns = 1000;
-  if (ss.sense < 0) request = -request;
+  if (ss.sense == Sign::negative) request = -request;
   json q = {{"op", "gait"}, {"polygon", to_json(verts)}, {"edges", seq}, {"P", to_json(V)}, {"Q", to_json(W)},
             {"angle", to_json(request)}, {"mode", "robust"}, {"max_steps", 100},
             {"triangle", which % tris.size()}, {"lambda", to_json(lambda)}};

@@ -68,7 +68,7 @@ bool keeps_contacts(const Grip<Q>& g, const Rotation<Q>& R, const Vec2<Q>& u, js
   };
   Q rP = residual(g.i(), g.P()), rQ = residual(g.j(), g.Q());
   if (residuals) *residuals = {{"P", to_json(rP)}, {"Q", to_json(rQ)}};
-  return sign_of(rP) == 0 && sign_of(rQ) == 0;
+  return sign_of(rP) == Sign::zero && sign_of(rQ) == Sign::zero;
 }
 
 // ------------------------------------------------------------------- checks
@@ -81,7 +81,7 @@ Outcome check_unique_motion(const json& q) {
   Q det = cross(poly.outward_normal(g.i()), poly.outward_normal(g.j()));
   json res;
   bool keeps = keeps_contacts(g, pose.R, pose.u, &res);
-  return met(keeps && sign_of(det) != 0,
+  return met(keeps && sign_of(det) != Sign::zero,
              {{"u", to_json(pose.u)}, {"det", to_json(det)}, {"residuals", res}, {"oracle", {{"u", to_json(pose.u)}}}});
 }
 
@@ -91,7 +91,7 @@ Outcome check_concyclic(const json& q) {
   auto [g, t, pose] = grip_at(q);
   Pt X = g.corner(pose), G = g.grip_centre(pose);
   Q dP = dot(g.P() - X, g.P() - G), dQ = dot(g.Q() - X, g.Q() - G);
-  bool holds = sign_of(dP) == 0 && sign_of(dQ) == 0;
+  bool holds = sign_of(dP) == Sign::zero && sign_of(dQ) == Sign::zero;
   Outcome o = met(holds, {{"X", to_json(X)}, {"G", to_json(G)}, {"dot_P", to_json(dP)}, {"dot_Q", to_json(dQ)},
                           {"oracle", {{"X", to_json(X)}, {"G", to_json(G)}}}});
   if (X == G) {
@@ -125,7 +125,7 @@ Outcome check_printed_u(const json& q, PrintedReading which) {
                           {"residuals", res},
                           {"oracle", {{"u", to_json(pose.u)}}}});
   if (which == PrintedReading::corrected) o.holds = keeps && u == pose.u;  // the same unique u as the core's
-  if (sign_of(t) != 0) o.tags.push_back("t != 0");
+  if (sign_of(t) != Sign::zero) o.tags.push_back("t != 0");
   std::vector<std::string> deg = contact_degeneracies(g.polygon(), {g.P(), g.Q()});
   if (t == 1 || t == -1) deg.push_back("quarter turn");
   mark_degeneracies(o, deg);
@@ -168,7 +168,7 @@ Outcome check_lemma2(const json& q) {
   Q t2 = io::rational_field<Q>(q, "t2");
   auto s1 = tracking_state(g, k, pose), s2 = tracking_state(g, k, g.pose_at(t2));
   bool same_D = s1.D == s2.D;
-  bool on_circle = sign_of(dot(s1.D - s1.X, s1.D - s1.G)) == 0;
+  bool on_circle = sign_of(dot(s1.D - s1.X, s1.D - s1.G)) == Sign::zero;
   bool radius1 = squared_length(s1.D - s1.M) == s1.h2, radius2 = squared_length(s2.D - s2.M) == s2.h2;
   Outcome o = met(same_D && on_circle && radius1 && radius2,
                   {{"D_t", to_json(s1.D)}, {"D_t2", to_json(s2.D)}, {"DM2_t", to_json(squared_length(s1.D - s1.M))},
@@ -183,7 +183,7 @@ Outcome check_lemma2(const json& q) {
 /// vertex, the pusher (edge parameter sC, when given) at an end of its edge.
 std::vector<std::string> grip_degeneracies(const Grip<Q>& g, std::optional<Q> sC = std::nullopt) {
   std::vector<std::string> deg = contact_degeneracies(g.polygon(), {g.P(), g.Q()});
-  if (sC && (sign_of(*sC) == 0 || *sC == 1)) deg.push_back("pusher on a vertex");
+  if (sC && (sign_of(*sC) == Sign::zero || *sC == 1)) deg.push_back("pusher on a vertex");
   return deg;
 }
 
@@ -209,7 +209,7 @@ PusherAt pusher_at(const json& q, const GripAt& ga, std::size_t k) {
   auto st = tracking_state(ga.grip, k, ga.pose);
   Vec2<Q> n = ga.pose.direction_to_plane(poly.outward_normal(k));
   return {st.G, st.M, ga.pose.to_plane(C_body), pusher_torque(ga.grip, k, C_body, ga.pose), st.s_M, sC,
-          sign_of(dot(n, st.G - st.M)) < 0};
+          sign_of(dot(n, st.G - st.M)) == Sign::negative};
 }
 
 Outcome check_direction(const json& q, DirectionReading reading) {
@@ -218,21 +218,21 @@ Outcome check_direction(const json& q, DirectionReading reading) {
   PusherAt p = pusher_at(q, ga, k);
   if (p.G == p.M && reading != DirectionReading::facing_push)
     return not_met("G lies on the edge line: the perpendicular from G has no direction");
-  int sense = sign_of(p.torque);
-  if (sense == 0) return not_met("the pusher is at M: no motion (C2.1.rest_iff_concurrent)");
+  Sign sense = sign_of(p.torque);
+  if (sense == Sign::zero) return not_met("the pusher is at M: no motion (C2.1.rest_iff_concurrent)");
   bool holds;
   if (reading == DirectionReading::corrected) {
-    holds = (sense > 0) == (p.s_C > p.s_M);  // ccw iff the pusher is ahead of M along the edge
+    holds = (sense == Sign::positive) == (p.s_C > p.s_M);  // ccw iff the pusher is ahead of M along the edge
   } else if (reading == DirectionReading::facing_push) {
     // The pusher's force is the plane image of the inward normal -n_k; the
     // perpendicular from G onto the edge is the line through M along it.
     Vec2<Q> w = -ga.pose.direction_to_plane(ga.grip.polygon().outward_normal(k));
-    bool left = sign_of(cross(w, p.C - p.M)) > 0;
-    holds = left == (sense < 0);  // printed: clockwise iff left
+    bool left = sign_of(cross(w, p.C - p.M)) == Sign::positive;
+    holds = left == (sense == Sign::negative);  // printed: clockwise iff left
   } else {
     Vec2<Q> w = reading == DirectionReading::from_G ? p.M - p.G : p.G - p.M;
-    bool left = sign_of(cross(w, p.C - p.G)) > 0;
-    holds = left == (sense < 0);  // printed: clockwise iff left
+    bool left = sign_of(cross(w, p.C - p.G)) == Sign::positive;
+    holds = left == (sense == Sign::negative);  // printed: clockwise iff left
   }
   Outcome o = met(holds, {{"G", to_json(p.G)}, {"M", to_json(p.M)}, {"C", to_json(p.C)}, {"torque", to_json(p.torque)},
                           {"sense", sense > 0 ? "ccw" : "cw"}, {"sM", to_json(p.s_M)}, {"sC", to_json(p.s_C)},
@@ -251,7 +251,7 @@ Outcome check_rest(const json& q) {
   PusherAt p = pusher_at(q, ga, k);
   Pt C_body = ga.grip.polygon().edge_point(k, p.s_C);
   bool concurrent = force_lines_concurrent(ga.grip, k, C_body, ga.pose);
-  bool rest = sign_of(p.torque) == 0;
+  bool rest = sign_of(p.torque) == Sign::zero;
   Outcome o = met(rest == concurrent, {{"torque", to_json(p.torque)}, {"concurrent", concurrent},
                                        {"oracle", {{"G", to_json(p.G)}, {"M", to_json(p.M)}}}});
   o.tags.push_back(concurrent ? "concurrent" : "not concurrent");
@@ -276,9 +276,9 @@ json wrench_witness(const std::vector<Wrench<Q>>& w, const std::optional<Wrench<
 /// y is a valid certificate: nonzero and y . w >= 0 for every wrench.
 bool certifies(const std::optional<Wrench<Q>>& y, const std::vector<Wrench<Q>>& w) {
   if (!y) return true;
-  if (!(sign_of((*y)[0]) || sign_of((*y)[1]) || sign_of((*y)[2]))) return false;
+  if (sign_of((*y)[0]) == Sign::zero && sign_of((*y)[1]) == Sign::zero && sign_of((*y)[2]) == Sign::zero) return false;
   for (const auto& v : w)
-    if (sign_of(dot3(*y, v)) < 0) return false;
+    if (sign_of(dot3(*y, v)) == Sign::negative) return false;
   return true;
 }
 
@@ -333,10 +333,10 @@ Outcome check_three_finger_grip_forces(const json& q, bool triangles_only) {
   if (!in_unit_interval(st.s_M)) return not_met("the tracking foot M is off e_k");
   Vec2<Q> a = -pose.direction_to_plane(poly.outward_normal(g.i())), b = -pose.direction_to_plane(poly.outward_normal(g.j())),
           c = -pose.direction_to_plane(poly.outward_normal(k));
-  const int s1 = sign_of(cross(a, b)), s2 = sign_of(cross(b, c)), s3 = sign_of(cross(c, a));
-  const bool spans = s1 != 0 && s1 == s2 && s2 == s3;
+  const Sign s1 = sign_of(cross(a, b)), s2 = sign_of(cross(b, c)), s3 = sign_of(cross(c, a));
+  const bool spans = s1 != Sign::zero && s1 == s2 && s2 == s3;
   Outcome o = met(spans, {{"forces", to_json(std::vector<Vec2<Q>>{a, b, c})},
-                          {"cross_signs", {s1, s2, s3}},
+                          {"cross_signs", {to_int(s1), to_int(s2), to_int(s3)}},
                           {"oracle", {{"M", to_json(st.M)}, {"G", to_json(st.G)}}}});
   o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
   mark_degeneracies(o, grip_degeneracies(g, st.s_M));

@@ -50,8 +50,8 @@ std::vector<Pt> gen_slanted_parallelogram(Source& src) {
   Vec2<Q> u = base_vector(src);
   std::int64_t x = src.small_signed(5);
   Vec2<Q> v = left_of(u, x, src);
-  if (sign_of(dot(u, v)) == 0) v = left_of(u, x + 1, src);  // dot changes by u.x + ... != 0 once x moves
-  if (sign_of(dot(u, v)) == 0) v = v + u;                   // still perpendicular: shear it
+  if (sign_of(dot(u, v)) == Sign::zero) v = left_of(u, x + 1, src);  // dot changes by u.x + ... != 0 once x moves
+  if (sign_of(dot(u, v)) == Sign::zero) v = v + u;                   // still perpendicular: shear it
   return parallelogram(o, u, v);
 }
 
@@ -148,7 +148,7 @@ json triangles_witness(const std::vector<EdgeTriangle<Q>>& tris) {
 /// (area2 > 0) and contains every polygon vertex (orientation tests).
 bool all_contain(const ConvexPolygon<Q>& poly, const std::vector<EdgeTriangle<Q>>& tris) {
   for (const auto& t : tris) {
-    if (sign_of(t.area2) <= 0) return false;
+    if (sign_of(t.area2) != Sign::positive) return false;
     for (const auto& p : poly.vertices())
       if (!triangle_contains(t.vertices, p)) return false;
   }
@@ -229,7 +229,7 @@ Outcome check_more_edges(const json& q, bool strict, bool area = false) {
   const std::size_t n = cut.size(), e = static_cast<std::size_t>(k);
   if (n < 4) return not_met("removing an edge of a triangle leaves no polygon");
   std::size_t before = (e + n - 1) % n, after = (e + 1) % n;
-  if (sign_of(cross(cut.outward_normal(before), cut.outward_normal(after))) <= 0)
+  if (sign_of(cross(cut.outward_normal(before), cut.outward_normal(after))) != Sign::positive)
     return not_met("the neighbours of the uncut edge do not meet beyond it: removing it leaves an unbounded region");
   // P = P' without the half-plane of edge e: v_e and v_{e+1} become the corner of lines e-1 and e+1.
   std::vector<Pt> v;

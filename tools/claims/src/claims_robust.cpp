@@ -124,7 +124,7 @@ Outcome check_corrected(const json& q) {
   if (!certified && !d.res.cycle_search_complete) return not_met("the cycle search ran out of budget");
   Outcome o = d.outcome(certified == d.robust());
   o.tags.push_back(d.robust() ? "robust" : "not robust");
-  if (certified) o.tags.push_back(d.res.cycle->lap.slope > 0 ? "identity lap" : "reflection lap");
+  if (certified) o.tags.push_back(d.res.cycle->lap.slope == Sign::positive ? "identity lap" : "reflection lap");
   return o;
 }
 
@@ -235,7 +235,8 @@ Outcome check_step_map(const json& q) {
     const RootSpan<Q> predicted = L->map(sigma);
     const RootSpan<Q> simulated_arc = g.arc(*g.index(to), poly.edge_parameter(to.j, Vp));
     const bool same_sense = sense_sign(io::sense_field(q)) == L->rotation.sense;
-    const bool same_rotation = sign_of(cross(*ev->rotation, L->rotation.z)) == 0 && sign_of(dot(*ev->rotation, L->rotation.z)) > 0;
+    const bool same_rotation = sign_of(cross(*ev->rotation, L->rotation.z)) == Sign::zero &&
+                               sign_of(dot(*ev->rotation, L->rotation.z)) == Sign::positive;
     w["predicted"] = predicted.text(g.basis());
     w["simulated_end"] = simulated_arc.text(g.basis());
     o = met(predicted == simulated_arc && poly.on_edge(to.j, Vp) && same_sense && same_rotation, w);
@@ -273,13 +274,13 @@ json gait_model_query(Source& src) {
 /// Runs the robust four-finger gait from the blocked configuration of node a
 /// at sigma along `seq` for at most max_steps steps, in the sense `sense`.
 GaitResult<Q> gait_from(const StepGraph<Q>& g, std::size_t a, const Q& s, const std::vector<std::size_t>& seq,
-                        int sense, std::size_t max_steps) {
+                        Sign sense, std::size_t max_steps) {
   const auto& poly = g.polygon();
   const EdgeTriple t = g.nodes()[a].t;
   Pt V = poly.edge_point(t.j, s), W = foot(V, poly.edge_line(t.k));
   AngleValue<Q> request = AngleValue<Q>::zero();
   request.turns = 1000;
-  if (sense < 0) request = -request;
+  if (sense == Sign::negative) request = -request;
   return run_gait(poly, seq, V, W, request, GaitMode::robust, max_steps);
 }
 
@@ -379,7 +380,7 @@ Outcome check_finger_bound(const json& q) {
     T = Pose<Q>{T.R * p->R, T.R.apply(p->u) + T.u};  // T_{s+1}(x) = T_s(p(x))
   }
   const bool translation = T.R == Rotation<Q>{};
-  const bool drifts = translation && !(sign_of(T.u.x) == 0 && sign_of(T.u.y) == 0);
+  const bool drifts = translation && !(sign_of(T.u.x) == Sign::zero && sign_of(T.u.y) == Sign::zero);
   Outcome o = met(!drifts, {{"period_steps", L},
                             {"R", {to_json(T.R.c), to_json(T.R.s)}},
                             {"u", to_json(T.u)},
@@ -427,10 +428,10 @@ Outcome check_three_finger(const json& q) {
     if (!st.end_contacts) return not_met("an irrational blocked pose");
     total = st.total;
     ++steps;
-    AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) < 0 ? -total : total;
+    AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) == Comparison::smaller ? -total : total;
     if (full < mag) break;
   }
-  AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) < 0 ? -total : total;
+  AngleValue<Q> mag = compare(total, AngleValue<Q>::zero()) == Comparison::smaller ? -total : total;
   if (!(full < mag)) return not_met("the gait did not turn by more than 2 pi in 12 steps");
   const Pt centroid = (d.poly.vertex(0) + d.poly.vertex(1) + d.poly.vertex(2)) / Q(3);
   // Each edge's finger: its body point at the start and after the last step.
@@ -447,9 +448,9 @@ Outcome check_three_finger(const json& q) {
     Vec2<Q> d0 = start_at.at(e) - centroid, d1 = (*last.end_contacts)[a] - centroid;
     Vec2<Q> rel{dot(d1, d0), cross(d0, d1)};  // d1 * conj(d0): the principal angle delta_e
     AngleValue<Q> delta = AngleValue<Q>::from_direction(rel);
-    if (sign_of(rel.y) < 0) delta.turns = -1;  // (-pi, 0): arg in [pi, 2pi) minus one turn
+    if (sign_of(rel.y) == Sign::negative) delta.turns = -1;  // (-pi, 0): arg in [pi, 2pi) minus one turn
     AngleValue<Q> winding = total + delta;
-    AngleValue<Q> wmag = compare(winding, AngleValue<Q>::zero()) < 0 ? -winding : winding;
+    AngleValue<Q> wmag = compare(winding, AngleValue<Q>::zero()) == Comparison::smaller ? -winding : winding;
     revolves = revolves || !(wmag < full);
     windings.push_back({{"edge", e}, {"winding", to_json(winding)}});
   }

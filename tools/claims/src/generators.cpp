@@ -174,8 +174,8 @@ const char* angle_kind_name(AngleKind k) {
 }
 
 AngleKind angle_kind(const Pt& prev, const Pt& at, const Pt& next) {
-  int s = sign_of(dot(prev - at, next - at));
-  return s > 0 ? AngleKind::acute : s == 0 ? AngleKind::right : AngleKind::obtuse;
+  Sign s = sign_of(dot(prev - at, next - at));
+  return s == Sign::positive ? AngleKind::acute : s == Sign::zero ? AngleKind::right : AngleKind::obtuse;
 }
 
 static std::int64_t isqrt(std::int64_t v) {

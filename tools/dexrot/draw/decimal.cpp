@@ -20,7 +20,7 @@ Int floor_of(const Q& x) { return floor_div(boost::multiprecision::numerator(x),
 
 /// floor(sqrt(x)) for x >= 0: the exact integer square root of floor(x).
 Int isqrt_floor(const Q& x) {
-  if (sign_of(x) <= 0) return Int(0);
+  if (sign_of(x) != Sign::positive) return Int(0);
   return boost::multiprecision::sqrt(floor_of(x));
 }
 
@@ -52,14 +52,14 @@ Q approx_surd(const Surd<Q>& v, const Q& eps) {
   if (v.is_rational()) return v.rational_part();
   const Q& b = v.coefficient();
   Q part = Q(isqrt_floor(b * b * v.radicand() / (eps * eps))) * eps;
-  return v.rational_part() + (sign_of(b) < 0 ? Q(-part) : part);
+  return v.rational_part() + (sign_of(b) == Sign::negative ? Q(-part) : part);
 }
 
 /// An approximately unit vector along d != 0 (presentation only).
 V unit_approx(const V& d) {
   Q ax = abs(d.x), ay = abs(d.y);
   Q m = ax < ay ? ay : ax;
-  if (sign_of(m) == 0) return {Q(0), Q(0)};
+  if (sign_of(m) == Sign::zero) return {Q(0), Q(0)};
   V e = d / m;  // largest component +-1: |e|^2 in [1, 2]
   return e / approx_sqrt(squared_length(e), 9);
 }

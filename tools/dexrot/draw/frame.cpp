@@ -13,7 +13,7 @@ Box view_box(const Panel& p) {
   if (core.empty) core.add(V());
   Q w = core.xmax - core.xmin, h = core.ymax - core.ymin;
   Q ext = w < h ? h : w;
-  if (sign_of(ext) == 0) ext = Q(1);
+  if (sign_of(ext) == Sign::zero) ext = Q(1);
   Box near{core.xmin - 2 * ext, core.xmax + 2 * ext, core.ymin - 2 * ext, core.ymax + 2 * ext, false};
   Box out = core;
   for (const auto& x : p.soft)
@@ -24,8 +24,8 @@ Box view_box(const Panel& p) {
 Frame make_frame(const Box& b, const Q& x0, const Q& y0, const Q& w, const Q& h) {
   const Q margin(48);
   Q bw = b.xmax - b.xmin, bh = b.ymax - b.ymin;
-  if (sign_of(bw) == 0) bw = sign_of(bh) == 0 ? Q(1) : bh;
-  if (sign_of(bh) == 0) bh = bw;
+  if (sign_of(bw) == Sign::zero) bw = sign_of(bh) == Sign::zero ? Q(1) : bh;
+  if (sign_of(bh) == Sign::zero) bh = bw;
   Q sx = (w - 2 * margin) / bw, sy = (h - 2 * margin) / bh;
   Frame f;
   f.s = sx < sy ? sx : sy;
@@ -47,7 +47,7 @@ Rect grow(const Rect& r, const Q& d) { return {r.x0 - d, r.y0 - d, r.x1 + d, r.y
 /// Liang-Barsky, exact: the part of p + s d (s in [lo, hi], nullopt = unbounded) inside r.
 std::optional<std::pair<V, V>> clip_param(const Rect& r, const V& p, const V& d, std::optional<Q> lo, std::optional<Q> hi) {
   auto clip_axis = [&](const Q& pc, const Q& dc, const Q& a, const Q& b) -> bool {
-    if (sign_of(dc) == 0) return !(pc < a) && !(b < pc);
+    if (sign_of(dc) == Sign::zero) return !(pc < a) && !(b < pc);
     Q s1 = (a - pc) / dc, s2 = (b - pc) / dc;
     if (s2 < s1) std::swap(s1, s2);
     if (!lo || *lo < s1) lo = s1;

@@ -35,7 +35,7 @@ Picture draw_force_closure(const json& q) {
   bool cones = false;
   for (std::size_t a = 0; a < contacts.size(); ++a) {
     add_arrow(panel, contacts[a].point, contacts[a].push, "forcearrow");
-    if (sign_of(mu[a]) > 0) {
+    if (sign_of(mu[a]) == Sign::positive) {
       cones = true;
       for (const auto& e : cone_edges(contacts[a].push, mu[a])) add_arrow(panel, contacts[a].point, e, "conearrow", Q(28));
     }
@@ -50,9 +50,10 @@ Picture draw_force_closure(const json& q) {
   val.push_back(std::string("force closure: ") + (un ? "no" : "yes") +
                 "   rank = " + std::to_string(wrench_rank(friction_wrenches(contacts, mu))));
   for (std::size_t a = 0; a < contacts.size(); ++a)
-    val.push_back("c" + std::to_string(a) + " = " + point_text(contacts[a].point) + " push " + point_text(contacts[a].push) +
-                  "   wrench " + io::to_json(wrenches[a]).dump() +
-                  (sign_of(mu[a]) > 0 ? "   mu = " + io::to_json(mu[a]).get<std::string>() : std::string()));
+    val.push_back(
+        "c" + std::to_string(a) + " = " + point_text(contacts[a].point) + " push " + point_text(contacts[a].push) +
+        "   wrench " + io::to_json(wrenches[a]).dump() +
+        (sign_of(mu[a]) == Sign::positive ? "   mu = " + io::to_json(mu[a]).get<std::string>() : std::string()));
   if (un) val.push_back("unresisted direction (fx, fy, torque) = " + io::to_json(*un).dump());
   pic.panels.push_back(std::move(panel));
   return pic;

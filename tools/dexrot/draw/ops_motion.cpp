@@ -25,7 +25,7 @@ Picture draw_motion(const json& q, bool track) {
   const ConvexPolygon<Q>& poly = grip.polygon();
   Q t = io::rational_field<Q>(q, "t");
   Pose<Q> pose = grip.pose_at(t);
-  const bool moves = sign_of(t) != 0;
+  const bool moves = sign_of(t) != Sign::zero;
   add_reference_polygon(panel, poly);
   pic.legend.push_back({"area:ref", legend_ref});
   if (moves) {
@@ -58,7 +58,9 @@ Picture draw_motion(const json& q, bool track) {
   val.push_back("R = [cos, sin] = [" + to_text(pose.R.c) + ", " + to_text(pose.R.s) + "]   u = " + point_text(pose.u));
   val.push_back("G = " + point_text(G) + "   X = " + point_text(X));
   Q sP = grip.s_P(pose), sQ = grip.s_Q(pose);
-  auto on = [](const Q& s) { return sign_of(s) >= 0 && sign_of(Q(s - 1)) <= 0 ? "on its edge" : "OFF its edge"; };
+  auto on = [](const Q& s) {
+    return sign_of(s) != Sign::negative && sign_of(Q(s - 1)) != Sign::positive ? "on its edge" : "OFF its edge";
+  };
   val.push_back("sP = " + to_text(sP) + " (" + on(sP) + ")   sQ = " + to_text(sQ) + " (" + on(sQ) + ")");
   bool concyclic = squared_length(grip.P() - centre) == r2 && squared_length(grip.Q() - centre) == r2;
   val.push_back("|XG|^2/4 = " + to_text(r2) + "; P and Q on the circle with diameter XG (exact check): " +
@@ -89,12 +91,15 @@ Picture draw_motion(const json& q, bool track) {
       add_line(panel, C, push, "pusherline");
       add_arrow(panel, C, push, "pusherarrow");
       add_dot(panel, C, "C", "pt-C");
-      int s = sign_of(torque);
-      add_sense_arc(panel, G, s >= 0, s > 0 ? "ccw" : s < 0 ? "cw" : "rest");
+      Sign s = sign_of(torque);
+      add_sense_arc(panel, G, s != Sign::negative, s == Sign::positive ? "ccw" : s == Sign::negative ? "cw" : "rest");
       pic.legend.push_back({"dot:pt-C", "C: pusher on e_k at edge parameter sC, with its force line"});
       pic.legend.push_back({"line:sense", "the sense the pusher turns the body about G (sign of its torque)"});
-      val.push_back("pusher C = " + point_text(C) + " (sC = " + to_text(sC) + ")   torque about G = " + to_text(torque) +
-                    " -> " + (s > 0 ? "ccw" : s < 0 ? "cw" : "rest (force lines concurrent)"));
+      val.push_back("pusher C = " + point_text(C) + " (sC = " + to_text(sC) +
+                    ")   torque about G = " + to_text(torque) + " -> " +
+                    (s == Sign::positive   ? "ccw"
+                     : s == Sign::negative ? "cw"
+                                           : "rest (force lines concurrent)"));
     }
   }
   if (!moves) val.push_back("t = 0: pose t is the reference pose");

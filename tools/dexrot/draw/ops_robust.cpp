@@ -26,7 +26,7 @@ Q approx_span(const RootSpan<Q>& x, const RootBasis<Q>& basis) {
   Q sum(0);
   const std::vector<Q>& cs = x.coefficients();
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    if (sign_of(cs[c]) == 0) continue;
+    if (sign_of(cs[c]) == Sign::zero) continue;
     const Q r(basis.radicand(c));
     sum += cs[c] * (r == Q(1) ? Q(1) : approx_sqrt(r, 9));
   }
@@ -40,7 +40,7 @@ Q arc_parameter(const StepGraph<Q>& g, std::size_t e, const RootSpan<Q>& x) {
   const RootSpan<Q>& L = g.lengths().length(e);
   std::optional<Q> exact = x.is_zero() ? std::optional<Q>(Q(0)) : ratio(x, L);
   Q s = exact ? *exact : approx_span(x, g.basis()) / approx_span(L, g.basis());
-  if (sign_of(s) < 0) return Q(0);
+  if (sign_of(s) == Sign::negative) return Q(0);
   if (Q(1) < s) return Q(1);
   return s;
 }
@@ -208,8 +208,8 @@ Picture draw_robust(const json& q, const json& answer) {
   }
   if (cert) {
     val.push_back("cycle certificate: " + chain_text(g, cert->start, cert->links));
-    val.push_back("  lap map: slope = " + std::to_string(cert->lap.slope) + ", offset = " + cert->lap.offset.text(basis) +
-                  "   lap rotation: " + angle_text(cert->lap_rotation));
+    val.push_back("  lap map: slope = " + std::to_string(to_int(cert->lap.slope)) +
+                  ", offset = " + cert->lap.offset.text(basis) + "   lap rotation: " + angle_text(cert->lap_rotation));
     val.push_back("  domain = " + io::interval_text(cert->domain, basis));
     val.push_back("  invariant = " + io::interval_text(cert->invariant, basis) + "   positive_length = " +
                   tf(cert->positive_length) + "   cycle_search_complete = " + tf(res.cycle_search_complete));

@@ -29,7 +29,7 @@ void add_segment(Panel& p, const V& a, const V& b, const std::string& cls, bool 
 }
 
 void add_line(Panel& p, const V& point, const V& dir, const std::string& cls) {
-  if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
+  if (sign_of(dir.x) == Sign::zero && sign_of(dir.y) == Sign::zero) return;
   Prim q;
   q.kind = Kind::line;
   q.cls = cls;
@@ -38,7 +38,7 @@ void add_line(Panel& p, const V& point, const V& dir, const std::string& cls) {
 }
 
 void add_circle(Panel& p, const V& centre, const Q& r2, const std::string& cls) {
-  if (sign_of(r2) <= 0) return;
+  if (sign_of(r2) != Sign::positive) return;
   Prim q;
   q.kind = Kind::circle;
   q.cls = cls;
@@ -79,7 +79,7 @@ void add_label(Panel& p, const V& x, const std::string& text, const std::string&
 
 /// An arrow of `length` pixels from x along the world direction dir.
 void add_arrow(Panel& p, const V& x, const V& dir, const std::string& cls, const Q& length) {
-  if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
+  if (sign_of(dir.x) == Sign::zero && sign_of(dir.y) == Sign::zero) return;
   Prim q;
   q.kind = Kind::arrow;
   q.cls = cls;

@@ -144,7 +144,7 @@ void render_panel(std::ostringstream& o, const Panel& p, const Frame& f, int id,
           lo = Q(0);
           hi = Q(1);
         }
-        if (q.kind == Kind::segment && sign_of(d.x) == 0 && sign_of(d.y) == 0) {
+        if (q.kind == Kind::segment && sign_of(d.x) == Sign::zero && sign_of(d.y) == Sign::zero) {
           if (inside(far, a))
             o << "    <line class=\"" << q.cls << "\" x1=\"" << num(a.x) << "\" y1=\"" << num(a.y) << "\" x2=\"" << num(a.x)
               << "\" y2=\"" << num(a.y) << "\"/>\n";
@@ -314,7 +314,7 @@ std::string render(Picture& pic) {
   if (pic.panels.size() == 1) {
     const Box& b = boxes[0];
     Q bw = b.xmax - b.xmin, bh = b.ymax - b.ymin;
-    if (sign_of(bw) > 0) ph = pw * bh / bw;
+    if (sign_of(bw) == Sign::positive) ph = pw * bh / bw;
     if (ph < Q(320)) ph = Q(320);
     if (Q(680) < ph) ph = Q(680);
   }

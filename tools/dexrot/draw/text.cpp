@@ -11,10 +11,10 @@ std::string point_text(const V& p) { return io::point_text(p); }
 std::string surd_text(const Surd<Q>& v) {
   if (v.is_rational()) return to_text(v.rational_part());
   const Q& b = v.coefficient();
-  Q mag = sign_of(b) < 0 ? Q(-b) : b;
+  Q mag = sign_of(b) == Sign::negative ? Q(-b) : b;
   std::string root = (mag == 1 ? "" : to_text(mag) + "*") + "sqrt(" + to_text(v.radicand()) + ")";
-  if (sign_of(v.rational_part()) == 0) return (sign_of(b) < 0 ? "-" : "") + root;
-  return to_text(v.rational_part()) + (sign_of(b) < 0 ? " - " : " + ") + root;
+  if (sign_of(v.rational_part()) == Sign::zero) return (sign_of(b) == Sign::negative ? "-" : "") + root;
+  return to_text(v.rational_part()) + (sign_of(b) == Sign::negative ? " - " : " + ") + root;
 }
 std::string surd_point_text(const Vec2<Surd<Q>>& p) { return "(" + surd_text(p.x) + ", " + surd_text(p.y) + ")"; }
 

@@ -64,7 +64,7 @@ struct SafeStart {
   RootSpan<Q> sigma;                ///< arc length on the start node's middle edge
   Q s;                              ///< its edge parameter
   std::vector<std::size_t> edges;   ///< the cycle's edges, cyclic (step t uses edges t, t+1, t+2)
-  int sense = 1;                    ///< of the cycle's first step (+1 ccw)
+  Sign sense = Sign::positive;      ///< of the cycle's first step (positive: ccw)
 };
 /// The edge sequence of a chain of steps from node `a`: j, k, then each step's pusher edge.
 std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links);

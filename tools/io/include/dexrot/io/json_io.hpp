@@ -346,7 +346,7 @@ template <class FT>
 PointContact<FT> raw_contact(const nlohmann::json& c, const std::string& path) {
   Point2<FT> point = point_from_json<FT>(require_member(c, path, "point"), member_path(path, "point"));
   Vec2<FT> push = point_from_json<FT>(require_member(c, path, "push"), member_path(path, "push"));
-  if (sign_of(push.x) == 0 && sign_of(push.y) == 0)
+  if (sign_of(push.x) == Sign::zero && sign_of(push.y) == Sign::zero)
     throw InputError(ErrorCode::degenerate, "field \"" + member_path(path, "push") + "\": the push direction is zero");
   return {point, push};
 }
