@@ -1,10 +1,11 @@
 # Unit tests of the exact core: surds, the events of the tracking motion
 # (SPEC 3), the candidate blocking regions (SPEC 2, D1/D2) and the exact
 # robust-rotation decision (root spans, interval sets, step maps, SPEC 2d),
-# and the fast exact field SmallRational with its filtered orientation.
+# the fast exact field SmallRational with its filtered orientation, and the
+# typed three-way answers (sign.hpp).
 include(GoogleTest)
 
-foreach(name events_test regions_test survival_test friction_test small_rational_test)
+foreach(name events_test regions_test survival_test friction_test small_rational_test sign_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)

@@ -248,7 +248,7 @@ void expect_exact_near_the_top(std::int64_t top, std::uint64_t seed) {
     ASSERT_EQ(orientation(b, c, a), want) << a << b << c;
     ASSERT_EQ(orientation(c, b, a), -want) << a << b << c;
     ++cases;
-    collinear += want == 0;
+    collinear += want == Orientation::collinear;
     double_wrong += double_orientation(a, b, c) != want;
     wide += beyond_int128_stages(a, b, c);
   }
@@ -287,7 +287,7 @@ TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
     auto a = P(pick(), pick()), b = P(pick(), pick()), c = P(pick(), pick());
     Orientation want = exact_orientation(a, b, c);
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
-    collinear += want == 0;
+    collinear += want == Orientation::collinear;
   }
   EXPECT_GT(collinear, 100);
 }

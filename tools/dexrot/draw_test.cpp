@@ -25,12 +25,12 @@ using dexrot::tool::draw_svg_text;
 ::testing::AssertionResult well_formed(const std::string& svg) {
   if (svg.rfind("<svg", 0) != 0) return ::testing::AssertionFailure() << "does not start with <svg";
   std::string trimmed = svg.substr(0, svg.find_last_not_of(" \n") + 1);
-  if (trimmed.size() < 6 || trimmed.compare(trimmed.size() - 6, 6, "</svg>") != Comparison::equal)
+  if (trimmed.size() < 6 || trimmed.compare(trimmed.size() - 6, 6, "</svg>") != 0)
     return ::testing::AssertionFailure() << "does not end with </svg>";
   std::vector<std::string> stack;
   std::size_t pos = 0;
   while ((pos = svg.find('<', pos)) != std::string::npos) {
-    if (svg.compare(pos, 4, "<!--") == Comparison::equal) {
+    if (svg.compare(pos, 4, "<!--") == 0) {
       pos = svg.find("-->", pos);
       if (pos == std::string::npos) return ::testing::AssertionFailure() << "unclosed comment";
       continue;

@@ -235,7 +235,7 @@ Outcome check_direction(const json& q, DirectionReading reading) {
     holds = left == (sense == Sign::negative);  // printed: clockwise iff left
   }
   Outcome o = met(holds, {{"G", to_json(p.G)}, {"M", to_json(p.M)}, {"C", to_json(p.C)}, {"torque", to_json(p.torque)},
-                          {"sense", sense > 0 ? "ccw" : "cw"}, {"sM", to_json(p.s_M)}, {"sC", to_json(p.s_C)},
+                          {"sense", sense == Sign::positive ? "ccw" : "cw"}, {"sM", to_json(p.s_M)}, {"sC", to_json(p.s_C)},
                           {"G_inside_edge_halfplane", p.G_inside},
                           {"oracle", {{"G", to_json(p.G)}, {"M", to_json(p.M)}, {"sM", to_json(p.s_M)}}}});
   o.tags.push_back(p.G == p.M ? "G on the edge line" : p.G_inside ? "G inside" : "G outside");
