@@ -182,7 +182,7 @@ TEST(FilteredOrientation, NearDegenerateWhereDoubleGetsTheSignWrong) {
     if (rng() % 2) eps = -eps;
     auto b = P(bx, by), c = P(s * bx + (round % 2 ? eps : Rational(0)), s * by + (round % 2 ? Rational(0) : eps));
     Orientation want = exact_orientation(a, b, c);
-    ASSERT_NE(want, 0);
+    ASSERT_NE(want, Orientation::collinear);
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
     ASSERT_EQ(orientation(c, a, b), want);
     ASSERT_EQ(orientation(a, c, b), -want);
@@ -243,7 +243,7 @@ void expect_exact_near_the_top(std::int64_t top, std::uint64_t seed) {
     auto a = P(mpq_of(x0, dx), mpq_of(y0, dy)), b = P(mpq_of(x0 + kx, dx), mpq_of(y0 + ky, dy));
     auto c = P(mpq_of(x0 + s * kx, dx), mpq_of(y0 + s * ky, dy) + off);
     Orientation want = exact_orientation(a, b, c);
-    if (round % 2) ASSERT_EQ(want, 0) << a << b << c;
+    if (round % 2) ASSERT_EQ(want, Orientation::collinear) << a << b << c;
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
     ASSERT_EQ(orientation(b, c, a), want) << a << b << c;
     ASSERT_EQ(orientation(c, b, a), -want) << a << b << c;
