@@ -54,7 +54,7 @@ inline Rational pick_rational(std::mt19937_64& rng) {
 /// A triple and orientation(a, b, c), known by construction.
 struct OrientationCase {
   Point2<Rational> a, b, c;
-  int sign = 0;
+  Orientation sign = Orientation::collinear;
 };
 
 // The draws below are sequenced statements (function arguments have no
@@ -73,7 +73,7 @@ inline OrientationCase collinear_case(std::mt19937_64& rng, int round) {
   Rational dx = step(97), dy = step(89);
   std::int64_t s_den = static_cast<std::int64_t>(rng() % 13) + 1;
   Rational s = mpq_of(static_cast<std::int64_t>(rng() % 2001) - 1000, s_den);
-  return {{ax, ay}, {ax + dx, ay + dy}, {ax + s * dx, ay + s * dy}, 0};
+  return {{ax, ay}, {ax + dx, ay + dy}, {ax + s * dx, ay + s * dy}, Orientation::collinear};
 }
 
 /// a = 0, b around (2^52, 2^52) and c = s b moved off the line by eps =
@@ -92,7 +92,7 @@ inline OrientationCase near_degenerate_case(std::mt19937_64& rng, int round) {
   return {{Rational(0), Rational(0)},
           {bx, by},
           {s * bx + (in_x ? eps : Rational(0)), s * by + (in_x ? Rational(0) : eps)},
-          in_x ? -eps_sign : eps_sign};
+          sign_from_int(in_x ? -eps_sign : eps_sign)};
 }
 
 /// Points (x0 + t kx) / Dx, (y0 + t ky) / Dy for t = 0, 1, s: exactly
@@ -120,7 +120,7 @@ inline OrientationCase near_the_top_case(std::int64_t top, std::mt19937_64& rng,
   return {{mpq_of(x0, dx), mpq_of(y0, dy)},
           {mpq_of(x0 + kx, dx), mpq_of(y0 + ky, dy)},
           {mpq_of(x0 + s * kx, dx), mpq_of(y0 + s * ky, dy) + mpq_of(off_sign, dy)},
-          sign_of(kx) * off_sign};
+          sign_from_int(kx) * sign_from_int(off_sign)};
 }
 
 /// One family's run: kRounds draws from an rng seeded with `seed`.

@@ -113,7 +113,8 @@ TEST(SmallRational, ParsesLikeMpq) {
 
 // ---- the filtered orientation ----
 
-int exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b, const Point2<SmallRational>& c) {
+Orientation exact_orientation(const Point2<SmallRational>& a, const Point2<SmallRational>& b,
+                              const Point2<SmallRational>& c) {
   return orientation(Point2<Rational>{a.x.to_mpq(), a.y.to_mpq()}, Point2<Rational>{b.x.to_mpq(), b.y.to_mpq()},
                      Point2<Rational>{c.x.to_mpq(), c.y.to_mpq()});
 }
@@ -134,14 +135,14 @@ void expect_exact(const cases::OrientationCase& k) {
 
 TEST(FilteredOrientation, CollinearWithHugeAndTinyCoordinates) {
   for (const auto& k : cases::collinear_family().triples()) {
-    ASSERT_EQ(k.sign, 0);
+    ASSERT_EQ(k.sign, Orientation::collinear);
     ASSERT_NO_FATAL_FAILURE(expect_exact(k));
   }
 }
 
 TEST(FilteredOrientation, NearDegenerateOffTheLine) {
   for (const auto& k : cases::near_degenerate_family().triples()) {
-    ASSERT_NE(k.sign, 0);
+    ASSERT_NE(k.sign, Orientation::collinear);
     ASSERT_NO_FATAL_FAILURE(expect_exact(k));
   }
 }
@@ -177,7 +178,7 @@ void expect_exact_near_the_top(const cases::OrientationFamily& family) {
   for (const auto& k : family.triples()) {
     ASSERT_NO_FATAL_FAILURE(expect_exact(k));
     ++count;
-    collinear += k.sign == 0;
+    collinear += k.sign == Orientation::collinear;
     wide += beyond_int128_stages(P(k.a), P(k.b), P(k.c));
   }
   EXPECT_GT(collinear, count / 3);
@@ -212,9 +213,9 @@ TEST(FilteredOrientation, ExtremeCoordinatesAgreeWithMpq) {
   for (int round = 0; round < 50000; ++round) {
     auto pick = [&] { return v[rng() % v.size()]; };
     auto a = P(pick(), pick()), b = P(pick(), pick()), c = P(pick(), pick());
-    int want = exact_orientation(a, b, c);
+    Orientation want = exact_orientation(a, b, c);
     ASSERT_EQ(orientation(a, b, c), want) << a << b << c;
-    collinear += want == 0;
+    collinear += want == Orientation::collinear;
   }
   EXPECT_GT(collinear, 100);
 }

@@ -39,12 +39,12 @@ void add_segment(Panel& p, const V& a, const V& b, const std::string& cls, bool 
 }
 
 void add_line(Panel& p, const V& point, const V& dir, const std::string& cls) {
-  if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
+  if (sign_of(dir.x) == Sign::zero && sign_of(dir.y) == Sign::zero) return;
   add_prim(p, Kind::line, cls, {point, dir});
 }
 
 void add_circle(Panel& p, const V& centre, const Q& r2, const std::string& cls) {
-  if (sign_of(r2) <= 0) return;
+  if (sign_of(r2) != Sign::positive) return;
   add_prim(p, Kind::circle, cls, {centre}).r2 = r2;
   Q r = approx_sqrt(r2) + Q(1, 1000000);  // an upper bound, for the view only
   for (const V& d : {V(r, Q(0)), V(-r, Q(0)), V(Q(0), r), V(Q(0), -r)}) p.soft.push_back(centre + d);
@@ -71,7 +71,7 @@ void add_label(Panel& p, const V& x, const std::string& text, const std::string&
 
 /// An arrow of `length` pixels from x along the world direction dir.
 void add_arrow(Panel& p, const V& x, const V& dir, const std::string& cls, const Q& length) {
-  if (sign_of(dir.x) == 0 && sign_of(dir.y) == 0) return;
+  if (sign_of(dir.x) == Sign::zero && sign_of(dir.y) == Sign::zero) return;
   add_prim(p, Kind::arrow, cls, {x, dir}).length = length;
 }
 
