@@ -77,21 +77,19 @@ class IntervalOps {
     return true;
   }
 
+  /// The tighter of two ends: the one that compares `inward` to the other
+  /// (larger for lower ends, smaller for upper ends); at equal values, closed
+  /// only if both are.
+  Bound<FT> tighter(const Bound<FT>& a, const Bound<FT>& c, Comparison inward) const {
+    if (a.infinite) return c;
+    if (c.infinite) return a;
+    Comparison s = cmp(a.x, c.x);
+    if (s != Comparison::equal) return s == inward ? a : c;
+    return {a.x, a.closed && c.closed, false};
+  }
   /// The tighter of two lower (upper) ends.
-  Bound<FT> max_lower(const Bound<FT>& a, const Bound<FT>& c) const {
-    if (a.infinite) return c;
-    if (c.infinite) return a;
-    Comparison s = cmp(a.x, c.x);
-    if (s != Comparison::equal) return s == Comparison::larger ? a : c;
-    return {a.x, a.closed && c.closed, false};
-  }
-  Bound<FT> min_upper(const Bound<FT>& a, const Bound<FT>& c) const {
-    if (a.infinite) return c;
-    if (c.infinite) return a;
-    Comparison s = cmp(a.x, c.x);
-    if (s != Comparison::equal) return s == Comparison::smaller ? a : c;
-    return {a.x, a.closed && c.closed, false};
-  }
+  Bound<FT> max_lower(const Bound<FT>& a, const Bound<FT>& c) const { return tighter(a, c, Comparison::larger); }
+  Bound<FT> min_upper(const Bound<FT>& a, const Bound<FT>& c) const { return tighter(a, c, Comparison::smaller); }
 
   Interval<FT> intersect(const Interval<FT>& a, const Interval<FT>& c) const {
     return {max_lower(a.lo, c.lo), min_upper(a.hi, c.hi)};
