@@ -165,7 +165,7 @@ FT parse_rational(std::string_view text) {
   };
   using Int = decltype(boost::multiprecision::numerator(FT()));
   // Boost reads "010" as octal: strip leading zeros so every literal is decimal.
-  auto to_int = [&](std::string_view s) {
+  auto decimal_int = [&](std::string_view s) {
     while (s.size() > 1 && s.front() == '0') s.remove_prefix(1);
     return s.empty() ? Int(0) : Int(std::string(s));
   };
@@ -174,21 +174,21 @@ FT parse_rational(std::string_view text) {
   FT value;
   if (e1 == text.size()) {
     if (int_part.empty()) return fail("no digits");
-    value = FT(to_int(int_part));
+    value = FT(decimal_int(int_part));
   } else if (text[e1] == '/') {
     std::size_t e2 = digits(e1 + 1);
     std::string_view den = text.substr(e1 + 1, e2 - e1 - 1);
     if (int_part.empty() || den.empty() || e2 != text.size()) return fail("expected p/q");
-    Int d = to_int(den);
+    Int d = decimal_int(den);
     if (d == 0) return fail("zero denominator");
-    value = FT(to_int(int_part), d);
+    value = FT(decimal_int(int_part), d);
   } else if (text[e1] == '.') {
     std::size_t e2 = digits(e1 + 1);
     std::string_view frac = text.substr(e1 + 1, e2 - e1 - 1);
     if ((int_part.empty() && frac.empty()) || e2 != text.size()) return fail("expected a decimal");
     Int scale(1);
     for (std::size_t k = 0; k < frac.size(); ++k) scale *= 10;
-    value = FT(to_int(int_part) * scale + to_int(frac), scale);
+    value = FT(decimal_int(int_part) * scale + decimal_int(frac), scale);
   } else {
     return fail("unexpected character");
   }
