@@ -4,10 +4,17 @@
 // orientation on Point2<double> (float_kernel.hpp), fed each coordinate
 // correctly rounded, gets more than a tenth of every family's signs wrong.
 // So the exact tests are not vacuous: a filter that only trusted double would
-// fail them.
+// fail them. Also the filter's own double side (interval_filter.hpp, stage 3):
+// each rounded bound steps exactly one double outwards, an exact 0 to
+// +-zero_step, so every interval encloses its argument (the filter's signs
+// are tested exactly in core/tests/small_rational_test.cpp). Kept here, with
+// the other tests on double, so that core/ has no floating point but the
+// filter header itself.
 #include "float_kernel.hpp"
 
 #include "orientation_cases.hpp"
+
+#include "dexrot/interval_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +37,20 @@ TEST(FloatOrientation, DegenerateFamiliesDefeatDouble) {
     std::cout << "[ double   ] " << family.name << ": " << wrong << " of " << count << " signs wrong\n";
     EXPECT_GT(wrong, count / 10) << "the inputs should defeat plain double";
   }
+}
+
+TEST(FilteredOrientation, OutwardStepsEncloseTheirArgument) {
+  using filter_detail::widen_down;
+  using filter_detail::widen_up;
+  for (double r : {1.0, -1.0, 0x1p-54, -0x1p110, 3.5, -0.75}) {
+    EXPECT_GT(widen_up(r), r);
+    EXPECT_LT(widen_down(r), r);
+    EXPECT_EQ(widen_up(widen_down(r)), r);  // exactly one double away
+  }
+  EXPECT_EQ(widen_up(0.0), filter_detail::zero_step);
+  EXPECT_EQ(widen_up(-0.0), filter_detail::zero_step);
+  EXPECT_EQ(widen_down(0.0), -filter_detail::zero_step);
+  EXPECT_EQ(widen_down(-0.0), -filter_detail::zero_step);
 }
 
 }  // namespace

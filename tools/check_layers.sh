@@ -35,10 +35,10 @@ check tools/claims "CLI/|pybind11/|$cli_headers" \
   "the CLI, the fuzz harnesses or the property suites (claims sit on core and io)"
 # No floating point in the exact core (SPEC 1), sources and tests. Exempt by name:
 #   interval_filter.hpp       decides orientation signs in interval arithmetic with directed
-#                             rounding and falls back to exact whenever the interval contains 0;
-#   interval_filter_test.cpp  tests that header's outward steps (widen_up/down) on doubles.
+#                             rounding and falls back to exact whenever the interval contains 0
+#                             (its outward steps on doubles are tested in fuzz/float_orientation_test).
 fp=$(grep -rnwE "float|double|long double" core --include=*.hpp --include=*.cpp |
-       grep -vE "^core/(include/dexrot/interval_filter\.hpp|tests/interval_filter_test\.cpp):" |
+       grep -v "^core/include/dexrot/interval_filter.hpp:" |
        grep -vE "^[^:]+:[0-9]+:\s*//" |
        grep -vE "//.*\b(float|double)\b" || true)
 if [ -n "$fp" ]; then echo "layers: floating point in core/:"; echo "$fp"; status=1; fi

@@ -1,13 +1,12 @@
 # Unit tests of the exact core: surds, the events of the tracking motion
 # (SPEC 3), the candidate blocking regions (SPEC 2, D1/D2) and the exact
 # robust-rotation decision (root spans, interval sets, step maps, SPEC 2d),
-# the fast exact field SmallRational with its filtered orientation, and the
-# outward steps of that filter's intervals (interval_filter_test, the one test
-# file of core/ with floating point), the core's preconditions (errors.hpp)
-# and the typed three-way answers (sign.hpp).
+# the fast exact field SmallRational with its filtered orientation (the
+# filter's outward steps are tested in fuzz/float_orientation_test), the
+# core's preconditions (errors.hpp) and the typed three-way answers (sign.hpp).
 include(GoogleTest)
 
-foreach(name events_test regions_test survival_test friction_test small_rational_test interval_filter_test errors_test
+foreach(name events_test regions_test survival_test friction_test small_rational_test errors_test
              sign_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)

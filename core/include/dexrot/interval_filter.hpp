@@ -1,7 +1,7 @@
 // interval_filter.hpp - the orientation predicate for SmallRational (the one
-// floating-point header of core/, exempted by name in tools/check_layers.sh
-// with its outward-step test core/tests/interval_filter_test.cpp: it decides
-// signs only, never a value).
+// floating-point file of core/, exempted by name in tools/check_layers.sh; its
+// outward steps are tested in fuzz/float_orientation_test: it decides signs
+// only, never a value).
 //
 // A point (xn/xd, yn/yd) (xd, yd > 0) has the homogeneous coordinates
 // (X, Y, W) = (xn yd, yn xd, xd yd), W > 0. det(b - a, c - a) is the 3x3
