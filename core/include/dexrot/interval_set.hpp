@@ -52,8 +52,17 @@ template <class FT>
 class IntervalOps {
  public:
   explicit IntervalOps(const RootBasis<FT>& basis) : b_(basis) {}
+  /// Records every comparison made through these ops, in order (survival_phase.hpp).
+  IntervalOps(const RootBasis<FT>& basis, std::vector<Comparison>* trace) : b_(basis), trace_(trace) {}
 
-  Comparison cmp(const RootSpan<FT>& a, const RootSpan<FT>& c) const { return compare(b_, a, c); }
+  /// Every decision of the set operations goes through cmp (no other order or
+  /// equality test on values), so a trace of cmp's answers determines the
+  /// whole computation: the accelerated survival rounds rely on that.
+  Comparison cmp(const RootSpan<FT>& a, const RootSpan<FT>& c) const {
+    Comparison r = compare(b_, a, c);
+    if (trace_) trace_->push_back(r);
+    return r;
+  }
 
   bool is_empty(const Interval<FT>& I) const {
     if (I.lo.infinite || I.hi.infinite) return false;
@@ -103,6 +112,7 @@ class IntervalOps {
 
  private:
   const RootBasis<FT>& b_;
+  std::vector<Comparison>* trace_ = nullptr;
 };
 
 /// A normalised finite union of intervals.

@@ -35,8 +35,11 @@
 #pragma once
 
 #include "dexrot/step_map.hpp"
+#include "dexrot/survival_phase.hpp"
 
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string_view>
 
@@ -141,10 +144,19 @@ struct CycleCertificate {
 template <class FT>
 struct SurvivalResult {
   RobustVerdict verdict = RobustVerdict::undecided;
-  std::size_t rounds = 0;                        ///< W_0 .. W_rounds computed
+  std::size_t rounds = 0;                        ///< the last round reached (W_rounds is W.back())
   bool fixpoint = false;                         ///< W_rounds == W_{rounds-1}
   std::optional<std::size_t> empty_round;        ///< the first m with W_m empty everywhere
-  std::vector<std::vector<IntervalSet<FT>>> W;   ///< W[m][node], m = 0..rounds
+  /// The states computed explicitly, W[i] = W_{W_round[i]}, rounds increasing;
+  /// without phases W_round[i] == i. Between W_round[i] and W_round[i+1] > W_round[i] + 1
+  /// lies a phase (survival_phase.hpp) starting at W_round[i].
+  std::vector<SurvivalState<FT>> W;
+  std::vector<std::size_t> W_round;
+  std::vector<SurvivalPhase<FT>> phases;         ///< the accelerated jumps, in order
+  std::size_t explicit_rounds = 0;               ///< rounds computed (plain rounds and the phases' probes)
+  std::size_t plain_rounds_needed = 0;           ///< = rounds: what the plain iteration computes to get here
+  bool budget_exhausted = false;                 ///< stopped by SurvivalLimits::max_rounds
+  bool reached_target = false;                   ///< stopped at SurvivalLimits::target
   std::optional<CycleCertificate<FT>> cycle;     ///< a cycle certificate, when the search found one
   bool cycle_search_complete = false;
   const IntervalSet<FT>& last(std::size_t node) const { return W.back().at(node); }
@@ -232,33 +244,79 @@ std::optional<CycleCertificate<FT>> find_cycle_certificate(const StepGraph<FT>& 
 }
 
 struct SurvivalLimits {
-  std::size_t max_rounds = 256;
+  std::size_t max_rounds = 512;        ///< the work budget: rounds computed explicitly (plain or probes)
   std::size_t cycle_budget = 200000;
+  bool accelerate = true;              ///< jump across laps by the phase lemma (survival_phase.hpp)
+  std::size_t max_period = 0;          ///< longest period tried; 0: 4 n, at most 96
+  std::optional<std::size_t> target;   ///< stop at this round (a finite horizon W_target)
 };
 
-/// The survival sets to their fixpoint (or emptiness, or the round limit),
-/// and a cycle certificate. Exact throughout.
+namespace detail {
+
+template <class FT>
+bool all_empty(const SurvivalState<FT>& W) {
+  for (const auto& s : W)
+    if (!s.empty()) return false;
+  return true;
+}
+
+}  // namespace detail
+
+/// The survival sets to their fixpoint (or emptiness, or the work budget, or
+/// the target round), accelerated across laps (survival_phase.hpp), and a
+/// cycle certificate. Exact throughout.
 template <class FT>
 SurvivalResult<FT> survive(const StepGraph<FT>& g, const SurvivalLimits& lim = {}) {
   SurvivalResult<FT> res;
   SetOps<FT> ops = g.ops();
   const std::size_t N = g.nodes().size();
-  std::vector<IntervalSet<FT>> W(N);
+  const std::size_t target = lim.target ? *lim.target : std::numeric_limits<std::size_t>::max() / 2;
+  const std::size_t max_period =
+      lim.max_period ? lim.max_period : std::min<std::size_t>(96, 4 * g.polygon().size());
+  SurvivalState<FT> W(N);
   for (std::size_t a = 0; a < N; ++a) W[a] = g.nodes()[a].W0;
   res.W.push_back(W);
+  res.W_round.push_back(0);
   std::vector<bool> changed(N, true);
-  auto all_empty = [&] {
-    for (const auto& s : W)
-      if (!s.empty()) return false;
-    return true;
-  };
-  if (all_empty()) res.empty_round = 0;
-  while (!res.empty_round && res.rounds < lim.max_rounds) {
-    std::vector<IntervalSet<FT>> next = W;
+  bool full = true;                  // recompute every node (first round, after a jump)
+  std::size_t since = 0;             // index in res.W of the first state after the last jump
+  std::size_t no_try_before = 0;     // a failed attempt waits a period before the next
+  if (detail::all_empty(W)) res.empty_round = 0;
+  while (!res.empty_round && res.rounds < target) {
+    if (res.explicit_rounds >= lim.max_rounds) {
+      res.budget_exhausted = true;
+      break;
+    }
+    bool jumped = false;
+    const std::size_t h = res.W.size() - since;  // consecutive rounds W_{rounds-h+1} .. W_rounds
+    for (std::size_t p = 2; lim.accelerate && p <= max_period && 2 * p < h && res.rounds >= no_try_before; p += 2) {
+      const std::size_t e = res.W.size() - 1;
+      const SurvivalState<FT>&A = res.W[e - 2 * p], &B = res.W[e - p], &C = res.W[e];
+      if (!same_structure(A, B) || !same_structure(B, C)) continue;
+      std::vector<RootSpan<FT>> d = drift(B, C);
+      if (is_zero_drift(d) || d != drift(A, B)) continue;
+      std::optional<SurvivalPhase<FT>> ph =
+          find_phase(g, C, res.rounds, p, d, (target - res.rounds) / p, res.explicit_rounds);
+      if (!ph || ph->repeats < 2) {
+        no_try_before = res.rounds + p;
+        break;
+      }
+      W = ph->at(ph->repeats);
+      res.rounds += ph->repeats * p;
+      res.phases.push_back(std::move(*ph));
+      res.W.push_back(W);
+      res.W_round.push_back(res.rounds);
+      since = res.W.size() - 1;
+      full = true;
+      jumped = true;
+      break;
+    }
+    if (jumped) continue;
+    SurvivalState<FT> next = W;
     std::vector<bool> now_changed(N, false);
     bool any = false;
     for (std::size_t a = 0; a < N; ++a) {
-      bool dirty = res.rounds == 0;
+      bool dirty = full;
       for (std::size_t li : g.nodes()[a].out) dirty = dirty || changed[g.target(li)];
       if (!dirty || W[a].empty()) continue;
       IntervalSet<FT> alive;
@@ -270,16 +328,21 @@ SurvivalResult<FT> survive(const StepGraph<FT>& g, const SurvivalLimits& lim = {
         any = true;
       }
     }
+    full = false;
     W = std::move(next);
     changed = now_changed;
     ++res.rounds;
+    ++res.explicit_rounds;
     res.W.push_back(W);
-    if (all_empty()) res.empty_round = res.rounds;
+    res.W_round.push_back(res.rounds);
+    if (detail::all_empty(W)) res.empty_round = res.rounds;
     if (!any) {
       res.fixpoint = true;
       break;
     }
   }
+  res.reached_target = !res.empty_round && !res.fixpoint && res.rounds >= target;
+  res.plain_rounds_needed = res.rounds;
   res.cycle = find_cycle_certificate(g, lim.cycle_budget, &res.cycle_search_complete);
   if (res.empty_round) {
     res.verdict = RobustVerdict::not_robust;
@@ -291,6 +354,52 @@ SurvivalResult<FT> survive(const StepGraph<FT>& g, const SurvivalLimits& lim = {
     res.verdict = res.cycle && res.cycle->positive_length ? RobustVerdict::robust : RobustVerdict::undecided;
   }
   return res;
+}
+
+/// W_m for any m the result covers: a stored state, a phase's S(q) followed by
+/// the rounds left of its period, or (past a fixpoint or emptiness) the last
+/// state; nullopt past the last round of an unfinished run.
+template <class FT>
+std::optional<SurvivalState<FT>> survival_state(const StepGraph<FT>& g, const SurvivalResult<FT>& res, std::size_t m) {
+  if (m >= res.rounds) {
+    if (m == res.rounds || res.fixpoint || res.empty_round) return res.W.back();
+    return std::nullopt;
+  }
+  auto it = std::upper_bound(res.W_round.begin(), res.W_round.end(), m);
+  const std::size_t i = std::size_t(it - res.W_round.begin()) - 1;  // W_round[i] <= m
+  if (res.W_round[i] == m) return res.W[i];
+  const std::size_t m0 = res.W_round[i];
+  for (const auto& ph : res.phases)
+    if (ph.round == m0) {
+      const std::size_t q = (m - m0) / ph.period, r = (m - m0) % ph.period;
+      return traced_rounds(g, ph.at(q), r, nullptr);
+    }
+  return std::nullopt;  // not reached: every gap between stored rounds is a phase
+}
+
+/// The number of blocked steps that can follow one another from sigma at
+/// node a: the largest m with sigma in W_m(a); "forever" (nullopt with
+/// *forever) when sigma is in W_inf at a fixpoint. Needs sigma in W_0(a).
+/// *unknown is set when the run stopped (budget) before deciding it.
+template <class FT>
+std::optional<std::size_t> start_survives(const StepGraph<FT>& g, const SurvivalResult<FT>& res, std::size_t a,
+                                          const RootSpan<FT>& sigma, bool* forever, bool* unknown) {
+  SetOps<FT> ops = g.ops();
+  *forever = false;
+  *unknown = false;
+  if (!ops.contains(res.W.front().at(a), sigma)) return std::nullopt;
+  if (ops.contains(res.last(a), sigma)) {
+    if (res.fixpoint) *forever = true;
+    else *unknown = true;
+    return std::nullopt;
+  }
+  std::size_t lo = 0, hi = res.rounds;  // sigma in W_lo(a), not in W_hi(a)
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (ops.contains(survival_state(g, res, mid)->at(a), sigma)) lo = mid;
+    else hi = mid;
+  }
+  return lo;
 }
 
 /// A point of a non-empty set: the midpoint of its first bounded piece of
@@ -380,20 +489,28 @@ Chain<FT> descend(const StepGraph<FT>& g, const SurvivalResult<FT>& res, std::si
   IntervalOps<FT> iops(g.basis());
   Chain<FT> c{node, {x}, {}, AngleValue<FT>::zero()};
   for (std::size_t m = level; m > 0; --m) {
-    std::optional<std::size_t> pick = detail::first_valid_link(g, iops, ops, node, x, &res.W[m - 1]);
+    std::optional<SurvivalState<FT>> below = survival_state(g, res, m - 1);
+    if (!below) break;
+    std::optional<std::size_t> pick = detail::first_valid_link(g, iops, ops, node, x, &*below);
     if (!pick) break;
     detail::take_link(c, g, *pick, node, x);
   }
   return c;
 }
 
+/// The longest chains written out step by step: up to this many steps
+/// (long_chain.hpp writes any length compactly).
+inline constexpr std::size_t max_explicit_chain = 4096;
+
 /// A longest chain when the survival sets empty at round M: a start in
-/// W_{M-1} and M - 1 steps, each landing in the next lower W.
+/// W_{M-1} and M - 1 steps, each landing in the next lower W; nullopt when
+/// M - 1 > max_explicit_chain (see compact_longest_chain).
 template <class FT>
 std::optional<Chain<FT>> longest_chain(const StepGraph<FT>& g, const SurvivalResult<FT>& res) {
   if (!res.empty_round || *res.empty_round == 0) return std::nullopt;
   const std::size_t M = *res.empty_round;
-  const auto& top = res.W[M - 1];
+  if (M - 1 > max_explicit_chain) return std::nullopt;
+  const auto top = *survival_state(g, res, M - 1);
   for (std::size_t a = 0; a < top.size(); ++a)
     if (!top[a].empty()) return descend(g, res, a, some_point(top[a], g.basis()), M - 1);
   return std::nullopt;
