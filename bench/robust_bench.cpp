@@ -34,7 +34,7 @@
 // angles 2 arctan t_k spread around the circle (every gap, the wrap-around
 // included, below pi; checked exactly). No floating point anywhere: the
 // inputs are exact and so is every step.
-#include "dexrot/survival.hpp"
+#include "dexrot/long_chain.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -254,5 +254,36 @@ BENCHMARK(BM_survive_tangential)->Name("survive_only/tangential_rational_lengths
 BENCHMARK(BM_survive_circle)->Name("survive_only/circle_irrational_lengths")->Apply(sizes);
 BENCHMARK(BM_survive_rounded_rational)->Name("survive_only/rounded_triangle_rational_lengths")->Apply(sizes);
 BENCHMARK(BM_survive_rounded_irrational)->Name("survive_only/rounded_triangle_irrational_lengths")->Apply(sizes);
+
+/// The near-square box (10^k + 1) x 10^k against its digits k: the plain
+/// iteration (before: 2 10^k + 1 rounds, only up to k = 3 here) against the
+/// rounds accelerated across laps (after: survival_phase.hpp), each with the
+/// compact longest chain of 2 10^k steps.
+void near_square(benchmark::State& state, bool accelerate) {
+  const int k = static_cast<int>(state.range(0));
+  FT w(1);
+  for (int i = 0; i < k; ++i) w *= 10;
+  const StepGraph<FT> g(ConvexPolygon<FT>({{FT(0), FT(0)}, {w + 1, FT(0)}, {w + 1, w}, {FT(0), w}}));
+  SurvivalLimits lim;
+  lim.accelerate = accelerate;
+  lim.max_rounds = 1u << 22;
+  std::size_t rounds = 0, computed = 0, steps = 0;
+  for (auto _ : state) {
+    SurvivalResult<FT> res = survive(g, lim);
+    auto lc = compact_longest_chain(g, res);
+    benchmark::DoNotOptimize(lc);
+    rounds = res.rounds;
+    computed = res.explicit_rounds;
+    steps = lc ? lc->steps : 0;
+  }
+  if (FT(steps) != FT(2) * w) state.SkipWithError("the longest chain is not 2 w steps");
+  state.counters["rounds"] = static_cast<double>(rounds);
+  state.counters["computed"] = static_cast<double>(computed);
+}
+void BM_near_square_plain(benchmark::State& state) { near_square(state, false); }
+void BM_near_square_phases(benchmark::State& state) { near_square(state, true); }
+
+BENCHMARK(BM_near_square_plain)->Name("near_square_box/plain_rounds")->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_near_square_phases)->Name("near_square_box/phases")->DenseRange(1, 12, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

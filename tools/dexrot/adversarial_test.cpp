@@ -260,6 +260,21 @@ TEST(Adversarial, RobustManyRoundsWithinTheBudget) {
             250000u);
 }
 
+// The near-square boxes a planner meets: the rounds jump across laps (phases),
+// so a 10^9 + 1 by 10^9 rectangle (two billion rounds) is decided at once, with
+// a longest chain of 2 x 10^9 steps in a few segments.
+TEST(Adversarial, RobustHugeNearSquareRectangleAtOnce) {
+  json a = expect_bounded(
+      json::parse(R"({"op":"robust","polygon":[[0,0],[1000000001,0],[1000000001,1000000000],[0,1000000000]]})"), 1.0,
+      1u << 16, "robust (10^9 + 1) x 10^9 rectangle");
+  EXPECT_EQ(a["verdict"], "not_robust") << a.dump().substr(0, 300);
+  EXPECT_EQ(a["empty_round"], 2000000001u);
+  EXPECT_EQ(a["longest_chain"]["steps"], 2000000000u);
+  EXPECT_LE(a["longest_chain"]["segments"].size(), 8u);
+  EXPECT_FALSE(a["longest_chain"].contains("positions"));
+  EXPECT_GE(a["phases"].size(), 1u);
+}
+
 TEST(Adversarial, WorstGaitWithinTheBudget) {
   json a = expect_bounded(big_gait(0, 1024), 10.0, 4u << 20, "gait 13-14-15, 1024 steps");
   EXPECT_EQ(code_of(a), "") << a.dump().substr(0, 300);

@@ -81,9 +81,9 @@ std::uint64_t work_estimate(std::string_view op, const json& query) {
   if (op == "containing_triangles") return saturating_mul(n4, w) / 500;
   if (op == "robust") {
     // n^3 nodes with their step maps, then up to max_rounds rounds computed
-    // (default 512; plain rounds and the phases' probes, survival_phase.hpp),
+    // (default 256; plain rounds and the phases' probes, survival_phase.hpp),
     // each at least ~70 us (4096 rounds of a 4-gon take 0.28 s).
-    const std::uint64_t rounds = count_field(query, "max_rounds", 512, 4096);
+    const std::uint64_t rounds = count_field(query, "max_rounds", 256, 4096);
     return saturating_mul(saturating_mul(n3, w) / 10, 256 + rounds) / 512 + saturating_mul(rounds, 70);
   }
   if (op == "gait") {

@@ -244,7 +244,7 @@ std::optional<CycleCertificate<FT>> find_cycle_certificate(const StepGraph<FT>& 
 }
 
 struct SurvivalLimits {
-  std::size_t max_rounds = 512;        ///< the work budget: rounds computed explicitly (plain or probes)
+  std::size_t max_rounds = 256;        ///< the work budget: rounds computed explicitly (plain or probes)
   std::size_t cycle_budget = 200000;
   bool accelerate = true;              ///< jump across laps by the phase lemma (survival_phase.hpp)
   std::size_t max_period = 0;          ///< longest period tried; 0: 4 n, at most 96

@@ -323,9 +323,11 @@ Outcome check_gait_agrees(const json& q) {
   const Pt V = d.g.polygon().edge_point(node.t.j, s);
   if (V == foot(V, d.g.polygon().edge_line(node.t.k)))
     return not_met("the start is at the corner: the two fixed fingers coincide (no grip)");
-  std::size_t m = 0;
-  while (m + 1 < d.res.W.size() && ops.contains(d.res.W[m + 1][a], x0)) ++m;
-  if (m + 1 == d.res.W.size() && !d.res.empty_round) return not_met("the start survives every computed round");
+  bool forever = false, unknown = false;
+  const std::optional<std::size_t> level = start_survives(d.g, d.res, a, x0, &forever, &unknown);
+  if (!level) return not_met("the start survives every computed round");
+  const std::size_t m = *level;  // x0 in W_m, not in W_{m+1}
+  if (m > 1000) return not_met("the start survives more than 1000 steps (a long phase): beyond this reading's gait runs");
   Chain<Q> model = descend(d.g, d.res, a, x0, m);
   std::vector<std::size_t> links = model.links;
   if (links.size() != m) return not_met("model chain incomplete (a W set without a witness step)");

@@ -8,7 +8,7 @@
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_robust.hpp"
 #include "dexrot/io/oracle.hpp"
-#include "dexrot/survival.hpp"
+#include "dexrot/long_chain.hpp"
 
 #include <algorithm>
 #include <string>
@@ -68,7 +68,7 @@ std::string robust_verdict_text(const SurvivalResult<Q>& res) {
     case RobustVerdict::zero_length:
       return "zero_length (W_inf is non-empty at the fixpoint, but only isolated points survive)";
     case RobustVerdict::not_robust: return "not_robust (every W_m is empty from round empty_round on)";
-    case RobustVerdict::undecided: return "undecided (the round limit came first, with no cycle certificate)";
+    case RobustVerdict::undecided: return "undecided (the work budget ran out first, with no cycle certificate)";
   }
   return "unknown";
 }
@@ -83,11 +83,17 @@ Picture draw_robust(const json& q, const json& answer) {
   if (q.contains("max_rounds")) lim.max_rounds = static_cast<std::size_t>(q["max_rounds"].get<long long>());  // checked by the oracle
   StepGraph<Q> g(poly);
   SurvivalResult<Q> res = survive(g, lim);
-  std::optional<Chain<Q>> lc = longest_chain(g, res);
+  std::optional<Chain<Q>> lc = longest_chain(g, res);  // written out when short enough
+  std::optional<CompactChain<Q>> cc = compact_longest_chain(g, res);
   // The same computation the oracle ran: make sure this run is the oracle's run.
-  const bool same_chain = lc ? answer.contains("longest_chain") &&
-                                   answer["longest_chain"].value("steps", lc->links.size() + 1) == lc->links.size()
+  const bool same_chain = cc ? answer.contains("longest_chain") &&
+                                   answer["longest_chain"].value("steps", cc->steps + 1) == cc->steps
                              : !answer.contains("longest_chain");
+  // A finite horizon (field "steps"): draw W_m instead of the last round.
+  std::optional<std::size_t> horizon;
+  if (q.contains("steps") && answer.contains("horizon") && !answer["horizon"]["survivors"].is_null())
+    horizon = static_cast<std::size_t>(q["steps"].get<std::uint64_t>());
+  const SurvivalState<Q> shown = horizon ? *survival_state(g, res, *horizon) : res.W.back();
   if (answer.value("verdict", std::string()) != verdict_name(res.verdict) ||
       answer.value("rounds", res.rounds + 1) != res.rounds || !same_chain)
     throw std::logic_error("dexrot draw: the survival sets drawn differ from the oracle's answer " +
@@ -112,14 +118,14 @@ Picture draw_robust(const json& q, const json& answer) {
   std::vector<std::string> not_drawn;
   std::size_t survivors = 0;
   for (std::size_t a = 0; a < nodes.size(); ++a) {
-    if (res.last(a).empty()) continue;
+    if (shown[a].empty()) continue;
     ++survivors;
     const std::size_t j = edge_of(a);
     if (drawn.size() < max_drawn && lanes_used[j] < max_lanes) {
       lane[a] = lanes_used[j]++;
       drawn.push_back(a);
     } else {
-      not_drawn.push_back(triple_text(nodes[a].t) + ": W = " + set_text(res.last(a), basis));
+      not_drawn.push_back(triple_text(nodes[a].t) + ": W = " + set_text(shown[a], basis));
     }
   }
   // One interval of arc length on edge e, in lane ln: a thick segment, or a round dot when it is one point.
@@ -148,8 +154,8 @@ Picture draw_robust(const json& q, const json& answer) {
   for (std::size_t d = 0; d < drawn.size(); ++d) {
     const std::size_t a = drawn[d];
     const std::string colour = " c" + std::to_string(drawn.size() <= 8 ? d : lane[a]);
-    for (const auto& piece : res.last(a).parts) mark(edge_of(a), piece, lane[a], "wset" + colour, "wpoint" + colour);
-    pic.legend.push_back({"line:wset" + colour, triple_text(nodes[a].t) + ": W = " + set_text(res.last(a), basis)});
+    for (const auto& piece : shown[a].parts) mark(edge_of(a), piece, lane[a], "wset" + colour, "wpoint" + colour);
+    pic.legend.push_back({"line:wset" + colour, triple_text(nodes[a].t) + ": W = " + set_text(shown[a], basis)});
   }
   if (lc) {
     constexpr std::size_t shown_dots = 32;
@@ -168,7 +174,10 @@ Picture draw_robust(const json& q, const json& answer) {
     pic.legend.push_back({"line:chain", "its " + std::to_string(lc->links.size()) + " steps, in order"});
   }
 
-  const std::string round_name = res.fixpoint ? "W_inf (the fixpoint)" : "the last W_m, m = " + std::to_string(res.rounds);
+  const std::string round_name = horizon       ? "W_m for the horizon m = " + std::to_string(*horizon) +
+                                                     " (the starts from which m blocked steps follow one another)"
+                                 : res.fixpoint ? "W_inf (the fixpoint)"
+                                                : "the last W_m, m = " + std::to_string(res.rounds);
   panel.caption = {"verdict: " + std::string(verdict_name(res.verdict)) + ", rounds = " + std::to_string(res.rounds) +
                        (res.fixpoint ? ", fixpoint" : "") +
                        (res.empty_round ? ", empty at round " + std::to_string(*res.empty_round) : ""),
@@ -182,7 +191,8 @@ Picture draw_robust(const json& q, const json& answer) {
   val.push_back("verdict: " + robust_verdict_text(res));
   val.push_back("rounds = " + std::to_string(res.rounds) + "   fixpoint = " + tf(res.fixpoint) + "   empty_round = " +
                 (res.empty_round ? std::to_string(*res.empty_round) : std::string("null")) +
-                "   max_rounds = " + std::to_string(lim.max_rounds));
+                "   max_rounds = " + std::to_string(lim.max_rounds) + "   computed = " +
+                std::to_string(res.explicit_rounds) + "   phases = " + std::to_string(res.phases.size()));
   bool chain_complete = false;
   auto lemma_chain = find_lemma5_chain(g, lim.cycle_budget, &chain_complete);
   val.push_back("printed_hypothesis = " + tf(!RegionGraph<Q>(poly).find_cycle().empty()) +
@@ -223,6 +233,12 @@ Picture draw_robust(const json& q, const json& answer) {
     for (std::size_t m = 0; m < lc->positions.size(); ++m)
       s += (m ? ", " : "") + std::string("p") + std::to_string(m) + " = " + lc->positions[m].text(basis);
     val.push_back("  positions (arc length from v_j on each middle edge): " + s);
+  } else if (cc) {
+    val.push_back("longest chain: " + std::to_string(cc->steps) + " steps (empty_round - 1), in " +
+                  std::to_string(cc->segments.size()) + " segments (a walk and its repetitions)   rotation: " +
+                  angle_text(cc->rotation));
+    for (const auto& seg : cc->segments)
+      val.push_back("  " + std::to_string(seg.repeat) + " x " + std::to_string(seg.links.size()) + " steps");
   } else if (res.empty_round) {
     val.push_back("longest chain: none (W_0 is empty: no triple has a blocking region of positive length)");
   }

@@ -2,17 +2,22 @@
 // exactly (SPEC 2d; core/survival.hpp). Field reference: tools/io/ORACLE.md.
 //
 // robust   in: polygon (at most 24 vertices), max_rounds (optional, 1..4096,
-//          default 256).
-//          out: verdict (robust | zero_length | not_robust | undecided),
-//          rounds, fixpoint, empty_round (null unless not_robust),
-//          printed_hypothesis (decide's cycle of Lemma 5 links exists),
-//          chain_hypothesis (true | false | null when the search ran out),
-//          survivors [{triple, W}] (the last W_m per node, W_inf at the
-//          fixpoint; intervals of arc length from v_j as text "[a, b)"),
+//          default 256: the rounds computed), steps (optional horizon m,
+//          1..10^18), start (optional {triple, sigma}).
+//          out: verdict (robust | zero_length | not_robust | undecided, the
+//          last only with `budget`), rounds, explicit_rounds, phases
+//          [{round, period, repeats}] (the exact jumps across laps,
+//          survival_phase.hpp), fixpoint, empty_round (null unless
+//          not_robust), printed_hypothesis, chain_hypothesis (true | false |
+//          null when the search ran out), survivors [{triple, W}] (the last
+//          W_m per node, W_inf at the fixpoint; intervals of arc length from
+//          v_j as text "[a, b)"), post_fixed (robust at a fixpoint),
 //          certificate (a cycle with its lap map, domain, invariant interval
 //          and lap rotation) or null, cycle_search_complete, longest_chain
-//          (not_robust: steps, triples, positions, rotation), basis (the
-//          radicands r_c of the lengths), nodes, links, n.
+//          (not_robust: steps, start, segments, rotation; triples and
+//          positions up to 256 steps), horizon {steps, survivors} (W_m),
+//          start_survives (a count or "forever"), basis (the radicands r_c
+//          of the lengths), nodes, links, n.
 #pragma once
 
 #include "dexrot/io/oracle.hpp"
