@@ -422,22 +422,34 @@ def traced_rounds(G, S, p):
         TRACE = None
 
 
-def check_phase(G, S0, m0, ph):
-    """S(Q) for a phase starting from S0 = W_m0, or CheckError (see the module doc)."""
+def check_phase(G, S0, m0, ph, budget=2000):
+    """(S(Q), delta) for a phase starting from S0 = W_m0, or CheckError (see the module doc)."""
     p, Q = ph.get("period"), ph.get("repeats")
     require(isinstance(p, int) and isinstance(Q, int) and p >= 1 and Q >= 1, "phase", "bad period/repeats %r" % ph)
-    S1, trace0 = traced_rounds(G, S0, p)
+    S1, _ = traced_rounds(G, S0, p)
     D = state_delta(S0, S1)
     require(D is not None, "phase", "at round %d: W_%d and W_%d differ in structure" % (m0, m0, m0 + p))
-    if Q == 1:
-        return S1, D
-    SQ1 = state_shift(S0, D, Q - 1)
-    SQ, trace1 = traced_rounds(G, SQ1, p)
-    require(trace0 == trace1, "phase", "at round %d (period %d, repeats %d): the comparisons from S(0) and "
-            "S(Q-1) differ (%d vs %d signs)" % (m0, p, Q, len(trace0), len(trace1)))
-    require(same_state(SQ, state_shift(S0, D, Q)), "phase",
-            "at round %d: %d rounds from S(Q-1) do not give S(0) + Q delta" % (m0, p))
-    return SQ, D
+    runs = {}
+
+    def at(q):  # the p rounds from S(q): (result, trace)
+        if q not in runs:
+            require(len(runs) < budget, "phase", "at round %d: more than %d traced runs needed" % (m0, budget))
+            runs[q] = traced_rounds(G, state_shift(S0, D, q), p)
+        return runs[q]
+
+    def span(lo, hi):  # proves rounds^p(S(q)) = S(q+1) for lo <= q < hi
+        for q in (lo, hi - 1):
+            require(same_state(at(q)[0], state_shift(S0, D, q + 1)), "phase", "at round %d (period %d, repeats "
+                    "%d): %d rounds from S(%d) do not give S(0) + %d delta" % (m0, p, Q, p, q, q + 1))
+        if hi - lo > 2 and at(lo)[1] != at(hi - 1)[1]:
+            mid = (lo + hi) // 2
+            span(lo, mid)
+            span(mid, hi)
+        elif hi - lo == 2 or at(lo)[1] == at(hi - 1)[1]:
+            return
+
+    span(0, Q)
+    return state_shift(S0, D, Q), D
 
 
 def member(W, T, x):
@@ -448,7 +460,8 @@ class Run:
     """The survival sets recomputed round by round, with the answer's phases.
 
     outcome: ("empty", M) (W_M is the first empty state), ("fixpoint", m)
-    (W_m == W_{m+1}, W_m kept in .last) or ("limit", m)."""
+    (W_m == W_{m+1}, W_m kept in .last) or ("limit", m) after `limit` rounds
+    computed one by one (rounds inside phases are not counted)."""
 
     def __init__(self, G, phases=(), horizon=None, start=None, limit=200000):
         self.horizon_W, self.survives = None, None
@@ -457,6 +470,7 @@ class Run:
             require(isinstance(ph, dict) and isinstance(ph.get("round"), int), "phase", "bad phase %r" % (ph,))
         m, W, prev = 0, dict(G.W0), None
         last_in = None  # the last round whose W_m holds the start
+        explicit = 0  # rounds computed one by one (the limit counts these)
         while True:
             if start is not None and member(W, *start):
                 last_in = m
@@ -485,10 +499,10 @@ class Run:
                 continue
             if phases and phases[0]["round"] <= m:
                 raise CheckError("phase", "phase round %r is not after round %d" % (phases[0]["round"], m))
-            if m >= limit:
+            if explicit >= limit:
                 self.outcome = ("limit", m)
                 break
-            prev, W, m = W, G.round(W), m + 1
+            prev, W, m, explicit = W, G.round(W), m + 1, explicit + 1
         if phases:
             raise CheckError("phase", "phase at round %r lies beyond the end (%s at round %d)"
                              % (phases[0]["round"], *self.outcome))
