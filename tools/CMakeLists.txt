@@ -185,3 +185,6 @@ if(DEXROT_BUILD_TESTS)
   set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
                        PROPERTIES LABELS adversarial)
 endif()
+
+# certcheck: the independent checker of robust answers (tools/certcheck/README.md).
+add_subdirectory(certcheck)

@@ -40,7 +40,11 @@ such function has the same sign at q = 0 and q = Q-1, hence on the whole range,
 and the rounds from every S(q) take the same path and output an affine function
 of q. That function equals S(1) = S(0) + delta at q = 0 and (checked) S(Q) at
 q = Q-1, so it is S(q+1) for every q in 0..Q-1: by induction the phase holds
-without iterating Q times.
+without iterating Q times. When the two traces differ (a comparison that is a
+tie at one end, such as a state end meeting a domain end at q = 0), the same
+argument is applied to the halves [0, Q/2) and [Q/2, Q), recursively (each
+piece checks its two end outputs), so a phase with a few such breakpoints costs
+O(log Q) traced runs; a phase that is false fails at some piece.
 
 Usage: certcheck.py [FILE]   (FILE or stdin: JSON lines; a query line followed
 by its answer line, repeated; or a corpus entry's JSON whose `input` is the
@@ -678,11 +682,16 @@ def check(query, answer):
         st = query.get("start") or {}
         start = (triple(st.get("triple"), "start_survives"), parse_root(str(st.get("sigma"))))
     phases = answer.get("phases") or []
-    run = Run(G, phases, horizon=hm, start=start)
+    verdict = answer.get("verdict")
+    if verdict == "undecided":  # the answer's rounds ran out: recompute exactly that many
+        rounds = answer.get("rounds")
+        require(isinstance(rounds, int) and rounds >= 1, "rounds", "bad rounds %r" % (rounds,))
+        run = Run(G, phases, horizon=hm, start=start, limit=rounds)
+    else:
+        run = Run(G, phases, horizon=hm, start=start)
     kind, m = run.outcome
     if phases:
         done.append("%d phase(s)" % len(phases))
-    verdict = answer.get("verdict")
     survivors = survivors_state(answer.get("survivors"), "survivors")
     if verdict in ("robust", "zero_length"):
         proofs = []
@@ -715,8 +724,10 @@ def check(query, answer):
         check_chain(G, answer.get("longest_chain"), m - 1)
         done.append("empty_round %d, longest chain of %d steps" % (m, m - 1))
     elif verdict == "undecided":
-        require(kind != "empty" and not answer.get("certificate"), "verdict", "undecided, but decidable: %s at %d" % run.outcome)
-        done.append("undecided (recomputed: %s at round %d)" % run.outcome)
+        require(kind == "limit" and not answer.get("certificate"), "verdict",
+                "undecided, but decided: %s at round %d" % run.outcome)
+        compare_state(run.last, survivors, "survivors")
+        done.append("survivors W_%d (undecided)" % m)
     else:
         raise CheckError("verdict", "unknown verdict %r" % (verdict,))
     if verdict in ("robust", "zero_length", "not_robust") and (kind == "empty" or answer.get("fixpoint")):
