@@ -46,10 +46,12 @@ argument is applied to the halves [0, Q/2) and [Q/2, Q), recursively (each
 piece checks its two end outputs), so a phase with a few such breakpoints costs
 O(log Q) traced runs; a phase that is false fails at some piece.
 
-Usage: certcheck.py [FILE]   (FILE or stdin: JSON lines; a query line followed
-by its answer line, repeated; or a corpus entry's JSON whose `input` is the
-query, followed by its answer). Exit 0 and "certcheck: OK (...)", or exit 1 and
-a message naming the first check that failed.
+Usage: certcheck.py [--oracle DEXROT] [FILE ...]. The input (the files, or
+stdin) is JSON documents, one per line or pretty-printed: a query followed by
+its answer, repeated (a corpus entry stands for its `input`); with --oracle
+every document is a query and `DEXROT oracle` answers it. Exit 0 and
+"certcheck: OK (...)", or exit 1 and a message naming the first check that
+failed.
 """
 import json
 import os
@@ -751,44 +753,77 @@ def check(query, answer):
 
 
 # ---------------------------------------------------------------- the command
-def pairs(lines):
-    """(query, answer) pairs from JSON lines: a query (or a corpus entry) then its answer."""
-    docs = [json.loads(l) for l in lines if l.strip()]
-    require(len(docs) % 2 == 0, "input", "%d JSON lines: expected query/answer pairs" % len(docs))
-    for q, a in zip(docs[0::2], docs[1::2]):
-        if "input" in q and "polygon" not in q:
-            q = q["input"]
-        yield q, a
+def documents(text):
+    """The JSON documents of a text: JSON lines, or pretty-printed documents one after another."""
+    dec, i, out = json.JSONDecoder(), 0, []
+    while True:
+        while i < len(text) and text[i].isspace():
+            i += 1
+        if i == len(text):
+            return out
+        doc, i = dec.raw_decode(text, i)
+        out.append(doc)
+
+
+def as_query(doc):
+    """A query, or the query of a corpus entry (its `input`)."""
+    if isinstance(doc, dict) and "polygon" not in doc and isinstance(doc.get("input"), dict):
+        return doc["input"]
+    return doc
+
+
+def ask(dexrot, queries):
+    import subprocess
+    text = "".join(json.dumps(q) + "\n" for q in queries)
+    out = subprocess.run([dexrot, "oracle"], input=text, capture_output=True, text=True, check=True).stdout
+    return [json.loads(l) for l in out.splitlines()]
 
 
 def main(argv):
-    if any(a in ("-h", "--help") for a in argv[1:]):
-        print(__doc__)
-        return 0
+    import argparse
+    ap = argparse.ArgumentParser(prog="certcheck.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog="Without --oracle the input alternates query, answer, query, answer ...")
+    ap.add_argument("files", nargs="*", help="JSON files (default: stdin)")
+    ap.add_argument("--oracle", metavar="DEXROT", help="every document is a query (or a corpus entry): "
+                    "ask `DEXROT oracle` for the answers, then check them")
+    args = ap.parse_args(argv[1:])
     try:
-        text = open(argv[1]).read() if len(argv) > 1 else sys.stdin.read()
-        lines = text.splitlines()
-        if len(lines) > 2 and text.lstrip().startswith("{") and not lines[0].rstrip().endswith("}"):
-            raise CheckError("input", "expected JSON lines (one document per line)")
-        n, what = 0, []
-        for q, a in pairs(lines):
-            n += 1
-            try:
-                what = check(q, a)
-            except CheckError as e:
-                print("certcheck: FAILED at answer %d: %s" % (n, e))
-                return 1
-            except (ValueError, KeyError, IndexError, TypeError, AttributeError, ZeroDivisionError) as e:
-                print("certcheck: FAILED at answer %d: input: %s: %s" % (n, type(e).__name__, e))
-                return 1
-        require(n, "input", "no query/answer pair")
+        docs = []
+        for f in args.files or ["-"]:
+            docs += documents(sys.stdin.read() if f == "-" else open(f).read())
+        if args.oracle:
+            queries = [as_query(d) for d in docs]
+            pairs = list(zip(queries, ask(args.oracle, queries)))
+        else:
+            require(len(docs) % 2 == 0, "input", "%d JSON documents: expected query, answer pairs" % len(docs))
+            pairs = [(as_query(q), a) for q, a in zip(docs[0::2], docs[1::2])]
+        require(pairs, "input", "no query/answer pair")
     except CheckError as e:
         print("certcheck: FAILED: %s" % e)
         return 1
     except (OSError, ValueError) as e:
         print("certcheck: FAILED: input: %s" % e)
         return 1
-    print("certcheck: OK (%s)" % ("; ".join(what) if n == 1 else "%d answers; last: %s" % (n, "; ".join(what))))
+    except Exception as e:  # the oracle could not be run
+        print("certcheck: FAILED: input: %s: %s" % (type(e).__name__, e))
+        return 1
+    verdicts, what = {}, []
+    for n, (q, a) in enumerate(pairs, 1):
+        try:
+            require(isinstance(q, dict), "input", "a query is not a JSON object")
+            what = check(q, a)
+        except CheckError as e:
+            print("certcheck: FAILED (answer %d): %s" % (n, e))
+            return 1
+        except (ValueError, KeyError, IndexError, TypeError, AttributeError, ZeroDivisionError) as e:
+            print("certcheck: FAILED (answer %d): input: %s: %s" % (n, type(e).__name__, e))
+            return 1
+        verdicts[a["verdict"]] = verdicts.get(a["verdict"], 0) + 1
+    if len(pairs) == 1:
+        print("certcheck: OK (%s)" % "; ".join(what))
+    else:
+        print("certcheck: OK (%d answers: %s)" % (len(pairs), ", ".join("%s %d" % kv for kv in sorted(verdicts.items()))))
     return 0
 
 

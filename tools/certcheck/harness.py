@@ -4,8 +4,11 @@ import glob
 import json
 import os
 import random
-import subprocess
+import sys
 from fractions import Fraction
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import certcheck  # noqa: E402
 
 
 def corpus_queries(root):
@@ -75,13 +78,13 @@ def sample_queries(count=50, seed=18):
     polys = [("3-4-5", [(0, 0), (3, 0), (0, 4)]), ("7-0-2-5", [(0, 0), (7, 0), (2, 5)]),
              ("obtuse", [(0, 0), (9, 0), (10, 2)]), ("equilateral-ish", [(0, 0), (8, 0), (4, 7)]),
              ("square", [(0, 0), (5, 0), (5, 5), (0, 5)]), ("rect 2x1", [(0, 0), (2, 0), (2, 1), (0, 1)])]
-    for w in (1, 2, 10, 100):
+    for w in (2, 10, 100, 1000):
         polys.append(("rect %dx%d" % (w + 1, w), [(0, 0), (w + 1, 0), (w + 1, w), (0, w)]))
     polys.append(("rhombus", [(0, 0), (5, 0), (8, 4), (3, 4)]))
     polys.append(("kite", [(0, 0), (4, -3), (8, 0), (4, 6)]))
     polys.append(("parallelogram", [(0, 0), (4, 0), (5, 2), (1, 2)]))
-    for ts in ([Fraction(-3), Fraction(-1, 2), Fraction(1, 3), Fraction(2)],
-               [Fraction(-2), Fraction(-1, 3), Fraction(1, 2), Fraction(3)],
+    for ts in ([Fraction(-3), Fraction(-1, 3), Fraction(1, 2), Fraction(2)],
+               [Fraction(-2), Fraction(-1, 2), Fraction(1, 4), Fraction(1), Fraction(3)],
                [Fraction(-4), Fraction(-1), Fraction(0), Fraction(1, 2), Fraction(2)]):
         polys.append(("tangential %d" % len(ts), _tangential(ts, 6)))
     while len(polys) < count:
@@ -91,13 +94,15 @@ def sample_queries(count=50, seed=18):
         h = _hull(pts)
         if len(h) in (3, 4, 5):
             polys.append(("hull %d" % len(polys), h))
-    return [(name, {"op": "robust", "polygon": [_text(p) for p in poly]}) for name, poly in polys[:count]]
+    out = [(name, {"op": "robust", "polygon": [_text(p) for p in poly]}) for name, poly in polys[:count]]
+    for name, query in out:
+        if name == "rect 1001x1000":
+            query["max_rounds"] = 4096  # its chains die after 2000 steps
+    return out
 
 
 def ask_oracle(dexrot, queries):
     """The oracle's answers to the queries (one process, JSON lines)."""
-    text = "".join(json.dumps(q) + "\n" for q in queries)
-    out = subprocess.run([dexrot, "oracle"], input=text, capture_output=True, text=True, check=True).stdout
-    answers = [json.loads(l) for l in out.splitlines()]
+    answers = certcheck.ask(dexrot, queries)
     assert len(answers) == len(queries), "the oracle gave %d answers to %d queries" % (len(answers), len(queries))
     return answers
