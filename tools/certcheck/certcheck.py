@@ -513,10 +513,15 @@ class Run:
             raise CheckError("phase", "phase at round %r lies beyond the end (%s at round %d)"
                              % (phases[0]["round"], *self.outcome))
         self.last = W if self.outcome[0] != "fixpoint" else prev
-        if horizon is not None and self.horizon_W is None:
-            self.horizon_W = self.last if horizon > m else None
+        decided = self.outcome[0] != "limit"
+        if horizon is not None and self.horizon_W is None and decided:
+            self.horizon_W = self.last  # W_m for every m past the end
         if start is not None:
-            self.survives = "forever" if self.outcome[0] == "fixpoint" and member(self.last, *start) else last_in
+            if self.outcome[0] == "fixpoint" and member(self.last, *start):
+                self.survives = "forever"
+            elif decided or last_in is None or last_in < m:
+                self.survives = last_in
+            # else: still alive at the limit, unknown (None)
 
     @staticmethod
     def _last_member(G, S0, D, m0, p, Q, start):
@@ -685,12 +690,15 @@ def check(query, answer):
         start = (triple(st.get("triple"), "start_survives"), parse_root(str(st.get("sigma"))))
     phases = answer.get("phases") or []
     verdict = answer.get("verdict")
-    if verdict == "undecided":  # the answer's rounds ran out: recompute exactly that many
-        rounds = answer.get("rounds")
-        require(isinstance(rounds, int) and rounds >= 1, "rounds", "bad rounds %r" % (rounds,))
-        run = Run(G, phases, horizon=hm, start=start, limit=rounds)
-    else:
-        run = Run(G, phases, horizon=hm, start=start)
+    rounds = answer.get("rounds")
+    require(isinstance(rounds, int) and rounds >= 1, "rounds", "bad rounds %r" % (rounds,))
+    phased = sum(ph.get("period", 0) * ph.get("repeats", 0) for ph in phases if isinstance(ph, dict))
+    require(isinstance(phased, int), "phase", "bad period/repeats")
+    # The explicit rounds the answer claims (its rounds minus those its phases jump); a
+    # run that stops there, when the answer's own rounds ran out (undecided, or robust
+    # by a certificate before the fixpoint): its survivors are W_rounds.
+    stopped = verdict == "undecided" or (verdict == "robust" and not answer.get("fixpoint"))
+    run = Run(G, phases, horizon=hm, start=start, limit=max(rounds - phased, 0) + (0 if stopped else 2))
     kind, m = run.outcome
     if phases:
         done.append("%d phase(s)" % len(phases))
@@ -707,7 +715,7 @@ def check(query, answer):
             check_post_fixed(G, answer["post_fixed"])
             proofs.append("post_fixed")
             done.append("post_fixed")
-        if answer.get("fixpoint"):
+        if not stopped:
             require(kind == "fixpoint", "fixpoint", "the answer has a fixpoint, recomputed: %s at round %d" % run.outcome)
             compare_state(run.last, survivors, "survivors")
             pos = any(positive_length(S) for S in run.last.values())
@@ -726,25 +734,35 @@ def check(query, answer):
         check_chain(G, answer.get("longest_chain"), m - 1)
         done.append("empty_round %d, longest chain of %d steps" % (m, m - 1))
     elif verdict == "undecided":
-        require(kind == "limit" and not answer.get("certificate"), "verdict",
-                "undecided, but decided: %s at round %d" % run.outcome)
-        compare_state(run.last, survivors, "survivors")
-        done.append("survivors W_%d (undecided)" % m)
+        require(not answer.get("certificate"), "verdict", "undecided with a certificate")
     else:
         raise CheckError("verdict", "unknown verdict %r" % (verdict,))
-    if verdict in ("robust", "zero_length", "not_robust") and (kind == "empty" or answer.get("fixpoint")):
+    if stopped:
+        require(kind == "limit" and m == rounds, "rounds", "the answer stops at round %d, recomputed: %s at round %d"
+                % (rounds, *run.outcome))
+        compare_state(run.last, survivors, "survivors")
+        done.append("survivors W_%d (rounds ran out)" % m)
+    else:
+        require(kind != "limit", "rounds", "no fixpoint or empty state within the answer's %d rounds" % rounds)
+    if not stopped:
         want = m if kind == "empty" else m + 1  # the last round computed: W_M empty, or W_{m+1} == W_m
         require(answer.get("rounds") == want, "rounds", "recomputed %d, answer %r" % (want, answer.get("rounds")))
-    if verdict != "undecided":
-        require(answer.get("fixpoint") == (kind == "fixpoint") or verdict == "robust" and not answer.get("fixpoint"),
-                "fixpoint", "answer %r, recomputed %s" % (answer.get("fixpoint"), kind))
+    require(answer.get("fixpoint") == (kind == "fixpoint"), "fixpoint", "answer %r, recomputed %s"
+            % (answer.get("fixpoint"), kind))
+    extra = None  # a run past the answer's rounds, for a horizon or a start they did not reach
+    if (isinstance(hm, int) and run.horizon_W is None) or (start is not None and run.survives is None):
+        extra = Run(G, phases, horizon=hm, start=start, limit=max(hm or 0, 4096) - phased + 2)
+        run.horizon_W = run.horizon_W if run.horizon_W is not None else extra.horizon_W
+        run.survives = run.survives if run.survives is not None else extra.survives
     if isinstance(horizon, dict):
         require(isinstance(hm, int) and hm >= 0, "horizon", "bad steps %r" % (hm,))
         require(run.horizon_W is not None, "horizon", "W_%d not reached" % hm)
         compare_state(run.horizon_W, survivors_state(horizon.get("survivors"), "horizon"), "horizon")
         done.append("horizon W_%d" % hm)
     if start is not None:
-        require(run.survives is not None, "start_survives", "the start is not in r2 of its triple")
+        require(start[0] in G.r2 and contains(G.W0[start[0]], start[1]), "start_survives",
+                "the start is not in r2 of its triple")
+        require(run.survives is not None, "start_survives", "not decided within 4096 rounds")
         got = answer["start_survives"]
         require(got == run.survives or (run.survives == "forever" and got == "forever"), "start_survives",
                 "recomputed %r, answer %r" % (run.survives, got))

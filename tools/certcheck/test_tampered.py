@@ -23,6 +23,7 @@ IRR = q([[0, 0], [7, 0], [2, 5]])                        # robust, irrational le
 R11 = q([[0, 0], [11, 0], [11, 10], [0, 10]])            # not robust, empty_round 21
 R101 = q([[0, 0], [101, 0], [101, 100], [0, 100]])       # not robust, empty_round 201
 R101_50 = q(R101["polygon"], max_rounds=50)              # undecided: survivors = W_50
+R101_60 = q(R101["polygon"], max_rounds=60)              # undecided: survivors = W_60
 QUAD = q([[0, 0], [2, 0], [3, 1], [1, 3]])               # not robust, irrational positions
 
 
@@ -37,9 +38,10 @@ def edit(a, path, value):
 
 def main():
     dexrot = sys.argv[1]
-    queries = [TRI, IRR, R11, R101, R101_50, QUAD]
-    A = dict(zip(("TRI", "IRR", "R11", "R101", "R101_50", "QUAD"), ask_oracle(dexrot, queries)))
-    Q = dict(zip(("TRI", "IRR", "R11", "R101", "R101_50", "QUAD"), queries))
+    names = ("TRI", "IRR", "R11", "R101", "R101_50", "R101_60", "QUAD")
+    queries = [TRI, IRR, R11, R101, R101_50, R101_60, QUAD]
+    A = dict(zip(names, ask_oracle(dexrot, queries)))
+    Q = dict(zip(names, queries))
     bad = 0
 
     # Hand-made extensions the core does not emit yet (each must be accepted first).
@@ -57,6 +59,10 @@ def main():
     ext["horizon_in_phase"] = ("R101", edit(ext["phases"][1], ["horizon"], hor))
     ext["start_survives"] = ("R101s", edit(A["R101"], ["start_survives"], 200))
     ext["start_in_phase"] = ("R101s", edit(ext["phases"][1], ["start_survives"], 200))
+    # past the rounds of an undecided answer: a horizon and a start it did not reach
+    ext["horizon_past_rounds"] = ("R101_50", edit(A["R101_50"], ["horizon"], {"steps": 60, "survivors": A["R101_60"]["survivors"]}))
+    ext["start_past_rounds"] = ("R101_50s", edit(A["R101_50"], ["start_survives"], 200))
+    Q["R101_50s"] = dict(R101_50, start={"triple": [0, 1, 2], "sigma": "0"})
     ext["start_forever"] = ("TRIs", edit(A["TRI"], ["start_survives"], "forever"))
     Q["R101s"] = dict(R101, start={"triple": [0, 1, 2], "sigma": "0"})
     Q["TRIs"] = dict(TRI, start={"triple": [0, 1, 2], "sigma": "2"})
@@ -103,6 +109,8 @@ def main():
          "horizon"),
         ("start_survives", Q["R101s"], edit(X("start_survives"), ["start_survives"], 199), "start_survives"),
         ("start_survives in a phase", Q["R101s"], edit(X("start_in_phase"), ["start_survives"], 201), "start_survives"),
+        ("start past the rounds", Q["R101_50s"], edit(X("start_past_rounds"), ["start_survives"], 198), "start_survives"),
+        ("horizon past the rounds", R101_50, edit(X("horizon_past_rounds"), ["horizon", "steps"], 59), "horizon"),
         ("start_survives forever", Q["TRIs"], edit(X("start_forever"), ["start_survives"], 7), "start_survives"),
     ]
     for name, query, a, want in tampered:
