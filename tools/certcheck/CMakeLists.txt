@@ -27,3 +27,7 @@ else()
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_units.py)
 endif()
 set_tests_properties(certcheck_corpus certcheck_tampered PROPERTIES TIMEOUT 300)
+add_test(NAME certcheck_docs
+         COMMAND ${certcheck_env} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py
+                 $<TARGET_FILE:dexrot> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/certcheck_docs)
+set_tests_properties(certcheck_docs PROPERTIES TIMEOUT 120)
