@@ -375,6 +375,59 @@ class Graph:
         return new
 
 
+# ---------------------------------------------------------------- rotations
+# A step with fixed edges (j, k) turns the body by the rotation carrying -n_j to n_k
+# (in the body frame the fixed segment F1 F2 points along n_k at the start, towards
+# the foot W on line e_k, and along -n_j at the block, from the foot on e_j to V'):
+# the angle in (-pi, pi) of z = conj(-n_j) n_k, of magnitude the wedge angle phi.
+# A finished angle is (turns, z): turns whole turns plus arg z in [0, 2 pi).
+def step_turn(P, j, k):
+    a = (-P.d[j][1], P.d[j][0])  # -n_j, n = (d.y, -d.x)
+    b = (P.d[k][1], -P.d[k][0])
+    return _integral((dot(a, b), cross(a, b)))
+
+
+def _integral(z):
+    """A positive multiple of z with coprime integer parts (the same direction)."""
+    from math import gcd, lcm
+    z = (Fraction(z[0]), Fraction(z[1]))
+    m = lcm(z[0].denominator, z[1].denominator)
+    x, y = int(z[0] * m), int(z[1] * m)
+    g = gcd(x, y) or 1
+    return (x // g, y // g)
+
+
+def _upper(z):  # arg z in [0, pi)
+    return z[1] > 0 or (z[1] == 0 and z[0] > 0)
+
+
+def arg_less(a, b):
+    return (_upper(a) and not _upper(b)) or (_upper(a) == _upper(b) and cross(a, b) > 0)
+
+
+def add_turn(angle, dz):
+    turns, z = angle
+    w = _integral((z[0] * dz[0] - z[1] * dz[1], z[0] * dz[1] + z[1] * dz[0]))
+    if dz[1] > 0 and arg_less(w, z):
+        turns += 1
+    elif dz[1] < 0 and arg_less(z, w):
+        turns -= 1
+    return turns, w
+
+
+def check_rotation(P, walk, given, check):
+    """The signed rotation of the steps of a walk of triples against an answer's angle object."""
+    angle = (0, (1, 0))
+    for T2 in walk[1:]:
+        angle = add_turn(angle, step_turn(P, T2[0], T2[1]))  # the fixed edges of a step are its target's e_i, e_j
+    require(isinstance(given, dict) and isinstance(given.get("z"), list) and len(given["z"]) == 2, check,
+            "bad rotation %r" % (given,))
+    z = tuple(parse_rational(str(c)) for c in given["z"])
+    turns, w = angle
+    require(given.get("turns") == turns and cross(w, z) == 0 and dot(w, z) > 0, check,
+            "rotation: recomputed %d turns + arg(%s, %s), answer %r" % (turns, w[0], w[1], given))
+
+
 # ---------------------------------------------------------------- states and phases
 def same_state(A, B):
     return A.keys() == B.keys() and all(same_set(A[T], B[T]) for T in A)
@@ -592,6 +645,8 @@ def check_certificate(G, c):
     J = parse_interval(c.get("invariant"))
     require(not is_empty(J) and subset((J,), (dom,)), "certificate", "the invariant is not inside the domain")
     require(image(J, slope, offset).same(J), "certificate", "lap(J) != J")
+    if "lap_rotation" in c:
+        check_rotation(G.P, cyc, c["lap_rotation"], "certificate")
     pos = positive_length((J,))
     require(c.get("positive_length") == pos, "certificate", "positive_length is %r" % c.get("positive_length"))
     return pos
@@ -630,6 +685,8 @@ def check_chain(G, ch, steps_wanted):
         for t in range(steps_wanted):
             T, x = check_chain_steps(G, tr[t], pos[t], [tr[t + 1]], check)
             require(x == pos[t + 1], check, "position %d: recomputed %s, answer %s" % (t + 1, x.text(), pos[t + 1].text()))
+        if "rotation" in ch:
+            check_rotation(G.P, tr, ch["rotation"], check)
     if "start" in ch or "segments" in ch:  # the compact form
         st = ch.get("start") or {}
         T, x = triple(st.get("triple"), check), parse_root(st.get("sigma"))
