@@ -135,7 +135,7 @@ def main():
     r = cli(TRI, A["TRI"])
     if r.returncode != 0 or not r.stdout.startswith("certcheck: OK ("):
         print("FAIL: the command on a good answer: %d %s" % (r.returncode, r.stdout)); bad += 1
-    r = cli(R11, tampered[6][2])
+    r = cli(R11, next(a for name, _, a, _ in tampered if name == "empty_round - 1"))
     if r.returncode != 1 or "empty_round" not in r.stdout:
         print("FAIL: the command on a tampered answer: %d %s" % (r.returncode, r.stdout)); bad += 1
     r = cli(R11, {"op": "robust", "error": {"code": "parse"}})
