@@ -522,7 +522,7 @@ class Run:
     (W_m == W_{m+1}, W_m kept in .last) or ("limit", m) after `limit` rounds
     computed one by one (rounds inside phases are not counted)."""
 
-    def __init__(self, G, phases=(), horizon=None, start=None, limit=200000):
+    def __init__(self, G, phases=(), horizon=None, start=None, limit=100000):
         self.horizon_W, self.survives = None, None
         phases = list(phases or [])
         for ph in phases:
@@ -546,6 +546,11 @@ class Run:
                 S0 = W
                 SQ, D = check_phase(G, W, m, ph)
                 p, Q = ph["period"], ph["repeats"]
+                if all(d[0] is None or d[0].is_zero() for row in D.values() for d in row) and \
+                        all(d[1] is None or d[1].is_zero() for row in D.values() for d in row):
+                    # W_{m+p} = W_m: with W decreasing W_{m+1} = W_m, a fixpoint the next round finds
+                    prev, W, m, explicit = W, G.round(W), m + 1, explicit + 1
+                    continue
                 if horizon is not None and m < horizon < m + Q * p:
                     q, r = divmod(horizon - m, p)
                     H = state_shift(S0, D, q)
@@ -726,6 +731,9 @@ def check_basis(P, basis):
     require(mine == theirs, "basis", "%r does not span the edge lengths' square classes" % basis)
 
 
+MAX_EXPLICIT = 100000  # rounds computed one by one (the oracle's max_rounds is at most 4096)
+
+
 def check(query, answer):
     """Checks one answer; returns the list of what was checked or raises CheckError."""
     require(isinstance(answer, dict) and answer.get("op") == "robust", "answer", "not a robust answer")
@@ -749,12 +757,16 @@ def check(query, answer):
     verdict = answer.get("verdict")
     rounds = answer.get("rounds")
     require(isinstance(rounds, int) and rounds >= 1, "rounds", "bad rounds %r" % (rounds,))
-    phased = sum(ph.get("period", 0) * ph.get("repeats", 0) for ph in phases if isinstance(ph, dict))
-    require(isinstance(phased, int), "phase", "bad period/repeats")
+    require(isinstance(phases, list) and all(isinstance(ph, dict) and all(isinstance(ph.get(f), int) and ph[f] >= 1
+            for f in ("period", "repeats")) and isinstance(ph.get("round"), int) for ph in phases),
+            "phase", "phases: expected [{round, period, repeats}] with positive integers")
+    phased = sum(ph["period"] * ph["repeats"] for ph in phases)
     # The explicit rounds the answer claims (its rounds minus those its phases jump); a
     # run that stops there, when the answer's own rounds ran out (undecided, or robust
     # by a certificate before the fixpoint): its survivors are W_rounds.
     stopped = verdict == "undecided" or (verdict == "robust" and not answer.get("fixpoint"))
+    require(rounds - phased <= MAX_EXPLICIT, "rounds", "%d rounds outside phases: more than certcheck computes (%d)"
+            % (rounds - phased, MAX_EXPLICIT))
     run = Run(G, phases, horizon=hm, start=start, limit=max(rounds - phased, 0) + (0 if stopped else 2))
     kind, m = run.outcome
     if phases:
@@ -808,7 +820,7 @@ def check(query, answer):
             % (answer.get("fixpoint"), kind))
     extra = None  # a run past the answer's rounds, for a horizon or a start they did not reach
     if (isinstance(hm, int) and run.horizon_W is None) or (start is not None and run.survives is None):
-        extra = Run(G, phases, horizon=hm, start=start, limit=max(hm or 0, 4096) - phased + 2)
+        extra = Run(G, phases, horizon=hm, start=start, limit=min(max(hm or 0, 4096) - phased + 2, MAX_EXPLICIT))
         run.horizon_W = run.horizon_W if run.horizon_W is not None else extra.horizon_W
         run.survives = run.survives if run.survives is not None else extra.survives
     if isinstance(horizon, dict):

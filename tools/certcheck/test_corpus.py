@@ -13,7 +13,7 @@ from harness import ask_oracle, corpus_queries, sample_queries  # noqa: E402
 
 def run(label, named, dexrot):
     answers = ask_oracle(dexrot, [q for _, q in named])
-    verdicts, failed, skipped = collections.Counter(), 0, 0
+    verdicts, failed, skipped, irrational = collections.Counter(), 0, 0, 0
     t0 = time.perf_counter()
     for (name, q), a in zip(named, answers):
         if "error" in a:  # a fuzz line the oracle refuses: nothing to check
@@ -22,13 +22,15 @@ def run(label, named, dexrot):
         try:
             certcheck.check(q, a)
             verdicts[a["verdict"]] += 1
+            irrational += len(a["basis"]) > 1
         except certcheck.CheckError as e:
             failed += 1
             print("FAIL %s %s: %s" % (label, name, e))
     dt = time.perf_counter() - t0
-    print("%s: %d answers checked in %.2f s (%s), %d oracle errors skipped, %d rejected"
+    print("%s: %d answers checked in %.2f s (%s; %d with irrational lengths), %d oracle errors skipped, %d rejected"
           % (label, sum(verdicts.values()), dt, ", ".join("%s %d" % kv for kv in sorted(verdicts.items())),
-             skipped, failed))
+             irrational, skipped, failed))
+    verdicts["irrational"] = irrational
     return verdicts, failed
 
 
@@ -39,7 +41,7 @@ def main():
     theorem = [n for n, _ in corpus if "/T." in n]
     v2, f2 = run("sample", sample_queries(), dexrot)
     # Honest: the test must have met every kind of answer it claims to check.
-    ok = f1 == 0 and f2 == 0 and len(theorem) >= 6 and v2["robust"] >= 5 and v2["not_robust"] >= 5
+    ok = f1 == 0 and f2 == 0 and len(theorem) >= 6 and v2["robust"] >= 5 and v2["not_robust"] >= 5 and v2["irrational"] >= 20
     print("T.* corpus entries: %d; %s" % (len(theorem), "OK" if ok else "FAILED"))
     return 0 if ok else 1
 
