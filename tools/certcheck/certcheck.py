@@ -142,8 +142,8 @@ def meet(A, B):
 
 def image(I, slope, offset):
     """{slope x + offset : x in I}, slope +-1."""
-    lo = None if I.lo is None else (I.lo if slope > 0 else -I.lo) + offset
-    hi = None if I.hi is None else (I.hi if slope > 0 else -I.hi) + offset
+    lo = None if I.lo is None else (I.lo + offset if slope > 0 else offset - I.lo)
+    hi = None if I.hi is None else (I.hi + offset if slope > 0 else offset - I.hi)
     return Iv(lo, I.lc, hi, I.hc) if slope > 0 else Iv(hi, I.hc, lo, I.lc)
 
 

@@ -80,6 +80,8 @@ def sample_queries(count=50, seed=18):
              ("square", [(0, 0), (5, 0), (5, 5), (0, 5)]), ("rect 2x1", [(0, 0), (2, 0), (2, 1), (0, 1)])]
     for w in (2, 10, 100, 1000):
         polys.append(("rect %dx%d" % (w + 1, w), [(0, 0), (w + 1, 0), (w + 1, w), (0, w)]))
+    # pusher_sweep decides here (without it W_1 would not be empty): found by a search of 3000 hulls
+    polys.append(("pusher_sweep decides", [(-7, -7), (6, -8), (9, 3), (8, 8), (-6, 6), (-7, 5)]))
     polys.append(("rhombus", [(0, 0), (5, 0), (8, 4), (3, 4)]))
     polys.append(("kite", [(0, 0), (4, -3), (8, 0), (4, 6)]))
     polys.append(("parallelogram", [(0, 0), (4, 0), (5, 2), (1, 2)]))

@@ -100,7 +100,14 @@ class Root:
         return Root({r: -v for r, v in self.c.items()})
 
     def __sub__(self, o):
-        return self + (-o)
+        c = dict(self.c)
+        for r, v in o.c.items():
+            w = c.get(r, 0) - v
+            if w:
+                c[r] = w
+            else:
+                c.pop(r, None)
+        return Root(c)
 
     def scale(self, q):
         q = Fraction(q)

@@ -14,7 +14,7 @@ from harness import ask_oracle, corpus_queries, sample_queries  # noqa: E402
 def run(label, named, dexrot):
     answers = ask_oracle(dexrot, [q for _, q in named])
     verdicts, failed, skipped, irrational = collections.Counter(), 0, 0, 0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for (name, q), a in zip(named, answers):
         if "error" in a:  # a fuzz line the oracle refuses: nothing to check
             skipped += 1
@@ -26,9 +26,9 @@ def run(label, named, dexrot):
         except certcheck.CheckError as e:
             failed += 1
             print("FAIL %s %s: %s" % (label, name, e))
-    dt = time.perf_counter() - t0
-    print("%s: %d answers checked in %.2f s (%s; %d with irrational lengths), %d oracle errors skipped, %d rejected"
-          % (label, sum(verdicts.values()), dt, ", ".join("%s %d" % kv for kv in sorted(verdicts.items())),
+    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
+    print("%s: %d answers checked in %.2f s CPU, %.2f s wall (%s; %d with irrational lengths), %d oracle errors "
+          "skipped, %d rejected" % (label, sum(verdicts.values()), cpu, dt, ", ".join("%s %d" % kv for kv in sorted(verdicts.items())),
              irrational, skipped, failed))
     verdicts["irrational"] = irrational
     return verdicts, failed
