@@ -89,3 +89,20 @@ def test_phase_needs_identical_traces():
         assert False, "a phase past the linear regime was accepted"
     except C.CheckError as e:
         assert e.check == "phase"
+
+
+def test_phase_of_a_billion_repeats():
+    # The (w+1) x w rectangle, w = 10^9: chains die after 2w steps (SPEC 2d). One phase
+    # of period 2 from round 2 covers the shrinking; the checker never iterates it.
+    w = 10 ** 9
+    G = C.Graph(C.Polygon([[0, 0], [w + 1, 0], [w + 1, w], [0, w]]))
+    run = C.Run(G, [{"round": 2, "period": 2, "repeats": w - 1}], horizon=w, start=((0, 1, 2), Root()))
+    assert run.outcome == ("empty", 2 * w + 1)
+    assert run.survives == 2 * w  # the start of the longest chain
+    # W_m(0, 1, 2) = [0, w - m/2] for even m (the oracle's w = 100, max_rounds 50: [0, 75])
+    assert [I.text() for I in run.horizon_W[(0, 1, 2)]] == ["[0, %d]" % (w - w // 2)]
+    try:
+        C.Run(G, [{"round": 2, "period": 2, "repeats": w}])
+        assert False, "a phase one repeat too long was accepted"
+    except C.CheckError as e:
+        assert e.check == "phase"
