@@ -415,11 +415,36 @@ def add_turn(angle, dz):
     return turns, w
 
 
-def check_rotation(P, walk, given, check):
-    """The signed rotation of the steps of a walk of triples against an answer's angle object."""
+def walk_turn(P, walk):
+    """The rotation of the steps into walk[0], ..., walk[-1] (a step's fixed edges are its target's e_i, e_j)."""
     angle = (0, (1, 0))
-    for T2 in walk[1:]:
-        angle = add_turn(angle, step_turn(P, T2[0], T2[1]))  # the fixed edges of a step are its target's e_i, e_j
+    for T2 in walk:
+        angle = add_turn(angle, step_turn(P, T2[0], T2[1]))
+    return angle
+
+
+def add_angle(a, b):
+    (ta, za), (tb, zb) = a, b
+    w = _integral((za[0] * zb[0] - za[1] * zb[1], za[0] * zb[1] + za[1] * zb[0]))
+    wrapped = (zb[1] != 0 or zb[0] < 0) and arg_less(w, za)  # arg a + arg b passes 2 pi
+    return ta + tb + wrapped, w
+
+
+def times_angle(a, R):
+    """R a, exactly when arg a is 0 or pi (every lap around a polygon), else None past 10^4."""
+    t, z = a
+    if z[1] == 0:
+        return (R * t, z) if z[0] > 0 else (R * t + R // 2, (1, 0) if R % 2 == 0 else (-1, 0))
+    if R > 10 ** 4:
+        return None
+    out = (0, (1, 0))
+    for _ in range(R):
+        out = add_angle(out, a)
+    return out
+
+
+def check_rotation(angle, given, check):
+    """A recomputed angle against an answer's angle object {"turns", "z"}."""
     require(isinstance(given, dict) and isinstance(given.get("z"), list) and len(given["z"]) == 2, check,
             "bad rotation %r" % (given,))
     z = tuple(parse_rational(str(c)) for c in given["z"])
@@ -651,7 +676,7 @@ def check_certificate(G, c):
     require(not is_empty(J) and subset((J,), (dom,)), "certificate", "the invariant is not inside the domain")
     require(image(J, slope, offset).same(J), "certificate", "lap(J) != J")
     if "lap_rotation" in c:
-        check_rotation(G.P, cyc, c["lap_rotation"], "certificate")
+        check_rotation(walk_turn(G.P, cyc[1:]), c["lap_rotation"], "certificate")
     pos = positive_length((J,))
     require(c.get("positive_length") == pos, "certificate", "positive_length is %r" % c.get("positive_length"))
     return pos
@@ -691,17 +716,19 @@ def check_chain(G, ch, steps_wanted):
             T, x = check_chain_steps(G, tr[t], pos[t], [tr[t + 1]], check)
             require(x == pos[t + 1], check, "position %d: recomputed %s, answer %s" % (t + 1, x.text(), pos[t + 1].text()))
         if "rotation" in ch:
-            check_rotation(G.P, tr, ch["rotation"], check)
+            check_rotation(walk_turn(G.P, tr[1:]), ch["rotation"], check)
     if "start" in ch or "segments" in ch:  # the compact form
         st = ch.get("start") or {}
         T, x = triple(st.get("triple"), check), parse_root(st.get("sigma"))
         require(T in G.r2 and contains(G.W0[T], x), check, "the start is not in r2")
-        total = 0
+        total, turn = 0, (0, (1, 0))
         for seg in ch.get("segments") or []:
             walk = [triple(t, check) for t in seg.get("triples") or []]
             R = seg.get("repeats", seg.get("repeat"))
             require(walk and isinstance(R, int) and R >= 1, check, "bad segment %r" % (seg,))
             total += len(walk) * R
+            rep = times_angle(walk_turn(G.P, walk), R)  # every repetition turns the same (targets alone decide)
+            turn = None if turn is None or rep is None else add_angle(turn, rep)
             T, x = check_chain_steps(G, T, x, walk, check)  # repetition 1 (from the previous node)
             if R == 1:
                 continue
@@ -715,6 +742,8 @@ def check_chain(G, ch, steps_wanted):
                     check_chain_steps(G, walk[-1], at(r), walk, check)
             T, x = walk[-1], at(reps)
         require(total == steps_wanted, check, "the segments have %d steps, not %d" % (total, steps_wanted))
+        if "rotation" in ch and turn is not None:  # (not checked for long laps of other angles)
+            check_rotation(turn, ch["rotation"], check)
 
 
 def check_basis(P, basis):

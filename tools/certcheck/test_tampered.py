@@ -48,7 +48,8 @@ def main():
     ext = {}
     ext["phases"] = ("R101", edit(A["R101"], ["phases"], [{"round": 2, "period": 2, "repeats": 99}]))
     seg = [[1, 2, 3], [2, 3, 0], [3, 0, 1], [0, 1, 2]]
-    compact = {"steps": 20, "start": {"triple": [0, 1, 2], "sigma": "0"}, "segments": [{"triples": seg, "repeat": 5}]}
+    compact = {"steps": 20, "start": {"triple": [0, 1, 2], "sigma": "0"}, "segments": [{"triples": seg, "repeat": 5}],
+               "rotation": A["R11"]["longest_chain"]["rotation"]}
     ext["compact_chain"] = ("R11", edit(A["R11"], ["longest_chain"], compact))
     twice = {"cycle": A["TRI"]["certificate"]["cycle"] + A["TRI"]["certificate"]["cycle"][1:], "lap": {"slope": 1, "offset": "0"},
              "domain": "(1, 3)", "invariant": "(1, 3)", "positive_length": True}  # a non-simple closed walk: two laps
@@ -104,6 +105,7 @@ def main():
         ("compact chain repeat", R11, edit(X("compact_chain"), ["longest_chain", "segments", 0, "repeat"], 6), "longest_chain"),
         ("compact chain triple", R11, edit(X("compact_chain"), ["longest_chain", "segments", 0, "triples", 1], [2, 3, 1]),
          "longest_chain"),
+        ("compact chain rotation", R11, edit(X("compact_chain"), ["longest_chain", "rotation", "turns"], -4), "longest_chain"),
         ("compact chain start", R11, edit(X("compact_chain"), ["longest_chain", "start", "sigma"], "1"), "longest_chain"),
         ("two laps domain", TRI, edit(X("two_laps"), ["certificate", "domain"], "(1, 4)"), "certificate"),
         ("post_fixed end", TRI, edit(X("post_fixed"), ["post_fixed", 0, "W", 0], "(1, 7/2)"), "post_fixed"),

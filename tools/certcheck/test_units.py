@@ -66,7 +66,15 @@ def test_compact_chain_reflection_branch():
 
     def chain(sigma, R):
         return {"steps": 3 * R, "start": {"triple": [0, 1, 2], "sigma": sigma}, "segments": [{"triples": walk, "repeat": R}]}
-    C.check_chain(G, chain("2", 10 ** 9), 3 * 10 ** 9)  # inside the invariant interval: every lap
+    long = chain("2", 10 ** 9)  # inside the invariant interval: every lap
+    long["rotation"] = {"turns": -5 * 10 ** 8, "z": ["1", "0"]}  # each lap turns by -pi
+    C.check_chain(G, long, 3 * 10 ** 9)
+    long["rotation"] = {"turns": -10 ** 9, "z": ["-1", "0"]}
+    try:
+        C.check_chain(G, long, 3 * 10 ** 9)
+        assert False, "a wrong rotation was accepted"
+    except C.CheckError as e:
+        assert e.check == "longest_chain"
     C.check_chain(G, chain("7/2", 1), 3)  # in the domain: one lap; lap(7/2) = 1/2 is outside it
     try:
         C.check_chain(G, chain("7/2", 2), 6)
