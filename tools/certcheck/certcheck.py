@@ -809,7 +809,7 @@ def check(query, answer):
             if pos:
                 proofs.append("certificate")
             done.append("certificate (%d steps)" % (len(answer["certificate"]["cycle"]) - 1))
-        if "post_fixed" in answer:
+        if answer.get("post_fixed") is not None:
             check_post_fixed(G, answer["post_fixed"])
             proofs.append("post_fixed")
             done.append("post_fixed")
@@ -828,7 +828,7 @@ def check(query, answer):
         require(kind == "empty", "empty_round", "recomputed: %s at round %d" % run.outcome)
         require(answer.get("empty_round") == m, "empty_round", "recomputed %d, answer %r" % (m, answer.get("empty_round")))
         require(not survivors, "survivors", "not empty in a not_robust answer")
-        require(not answer.get("certificate") and "post_fixed" not in answer, "verdict", "not_robust with a proof of robustness")
+        require(not answer.get("certificate") and not answer.get("post_fixed"), "verdict", "not_robust with a proof of robustness")
         check_chain(G, answer.get("longest_chain"), m - 1)
         done.append("empty_round %d, longest chain of %d steps" % (m, m - 1))
     elif verdict == "undecided":
@@ -842,7 +842,6 @@ def check(query, answer):
         done.append("survivors W_%d (rounds ran out)" % m)
     else:
         require(kind != "limit", "rounds", "no fixpoint or empty state within the answer's %d rounds" % rounds)
-    if not stopped:
         want = m if kind == "empty" else m + 1  # the last round computed: W_M empty, or W_{m+1} == W_m
         require(answer.get("rounds") == want, "rounds", "recomputed %d, answer %r" % (want, answer.get("rounds")))
     require(answer.get("fixpoint") == (kind == "fixpoint"), "fixpoint", "answer %r, recomputed %s"
@@ -862,7 +861,7 @@ def check(query, answer):
                 "the start is not in r2 of its triple")
         require(run.survives is not None, "start_survives", "not decided within 4096 rounds")
         got = answer["start_survives"]
-        require(got == run.survives or (run.survives == "forever" and got == "forever"), "start_survives",
+        require(got == run.survives and type(got) is type(run.survives), "start_survives",
                 "recomputed %r, answer %r" % (run.survives, got))
         done.append("start survives %s" % got)
     return ["%s: %s" % (verdict, done[0])] + done[1:]
