@@ -868,6 +868,10 @@ def check(query, answer):
 
 
 # ---------------------------------------------------------------- the command
+# What a malformed query or answer raises before a check can name it (reported as "input").
+MALFORMED = (ValueError, KeyError, IndexError, TypeError, AttributeError, ZeroDivisionError)
+
+
 def documents(text):
     """The JSON documents of a text: JSON lines, or pretty-printed documents one after another."""
     dec, i, out = json.JSONDecoder(), 0, []
@@ -931,7 +935,7 @@ def main(argv):
         except CheckError as e:
             print("certcheck: FAILED (answer %d): %s" % (n, e))
             return 1
-        except (ValueError, KeyError, IndexError, TypeError, AttributeError, ZeroDivisionError) as e:
+        except MALFORMED as e:
             print("certcheck: FAILED (answer %d): input: %s: %s" % (n, type(e).__name__, e))
             return 1
         verdicts[a["verdict"]] = verdicts.get(a["verdict"], 0) + 1

@@ -129,6 +129,26 @@ def main():
                 print("FAIL: tampered %s rejected by %r, expected %r: %s" % (name, e.check, want, e))
                 bad += 1
 
+    # Malformed answers: every field of three answers deleted or replaced by a value of the
+    # wrong kind is refused by a check or as malformed input, never with another exception.
+    mutations = 0
+    for key in ("TRI", "R11", "QUAD"):
+        for field in A[key]:
+            for value in ("DEL", None, "x", [], {"a": 1}, -1, "(1, 2)"):
+                b = copy.deepcopy(A[key])
+                if value == "DEL":
+                    del b[field]
+                else:
+                    b[field] = value
+                mutations += 1
+                try:
+                    certcheck.check(Q[key], b)
+                except (certcheck.CheckError,) + certcheck.MALFORMED:
+                    pass
+                except Exception as e:  # noqa: BLE001 - the point of the test
+                    print("FAIL: %s with %s = %r: %s: %s" % (key, field, value, type(e).__name__, e))
+                    bad += 1
+
     # The command: exit 0 and OK, exit 1 naming the check, --help.
     def cli(query, a):
         text = json.dumps(query) + "\n" + json.dumps(a) + "\n"
@@ -146,8 +166,8 @@ def main():
     r = subprocess.run([sys.executable, os.path.join(HERE, "certcheck.py"), "--help"], capture_output=True, text=True)
     if r.returncode != 0 or "Usage" not in r.stdout:
         print("FAIL: --help"); bad += 1
-    print("%d accepted answers (%d hand-made), %d tampered answers rejected by the named check: %s"
-          % (len(accepted), len(ext), len(tampered), "OK" if not bad else "%d FAILED" % bad))
+    print("%d accepted answers (%d hand-made), %d tampered answers rejected by the named check, %d malformed "
+          "answers refused: %s" % (len(accepted), len(ext), len(tampered), mutations, "OK" if not bad else "%d FAILED" % bad))
     return 1 if bad else 0
 
 
