@@ -776,10 +776,12 @@ def check(query, answer):
     check_basis(P, answer.get("basis"))
     done.append("graph %d nodes %d links" % (len(G.nodes), G.link_count))
 
-    horizon = answer.get("horizon")
+    horizon = answer.get("horizon")  # survivors null: the oracle's budget did not reach W_m (nothing to check)
+    if isinstance(horizon, dict) and horizon.get("survivors") is None:
+        horizon = None
     hm = horizon.get("steps") if isinstance(horizon, dict) else None
     start = None
-    if "start_survives" in answer:
+    if answer.get("start_survives") is not None:  # null: unknown to the oracle
         st = query.get("start") or {}
         start = (triple(st.get("triple"), "start_survives"), parse_root(str(st.get("sigma"))))
     phases = answer.get("phases") or []

@@ -64,6 +64,12 @@ def main():
     ext["horizon_past_rounds"] = ("R101_50", edit(A["R101_50"], ["horizon"], {"steps": 60, "survivors": A["R101_60"]["survivors"]}))
     ext["start_past_rounds"] = ("R101_50s", edit(A["R101_50"], ["start_survives"], 200))
     Q["R101_50s"] = dict(R101_50, start={"triple": [0, 1, 2], "sigma": "0"})
+    # the shape of the core's WIP answers (64bc4ba): phases [], explicit_rounds, a horizon and a
+    # start the budget did not reach (null: nothing to check), post_fixed = the survivors
+    wip = edit(A["TRI"], ["phases"], [])
+    wip.update(explicit_rounds=7, horizon={"steps": 10 ** 9, "survivors": None, "budget": "..."}, start_survives=None,
+               post_fixed=A["TRI"]["survivors"])
+    ext["wip_shape"] = ("TRI", wip)
     ext["start_forever"] = ("TRIs", edit(A["TRI"], ["start_survives"], "forever"))
     Q["R101s"] = dict(R101, start={"triple": [0, 1, 2], "sigma": "0"})
     Q["TRIs"] = dict(TRI, start={"triple": [0, 1, 2], "sigma": "2"})
