@@ -82,6 +82,8 @@ struct Decided {
     o.tags.push_back("family " + family);
     o.tags.push_back(std::string("verdict ") + std::string(verdict_name(res.verdict)));
     o.tags.push_back(g.basis().size() > 1 ? "irrational lengths" : "rational lengths");
+    if (!res.phases.empty())  // the plain iteration would have needed res.rounds rounds, not res.explicit_rounds
+      o.tags.push_back(res.rounds > 4096 ? "accelerated (plain rounds > 4096)" : "accelerated (phases)");
     mark_degeneracies(o, polygon_degeneracies(poly));
     return o;
   }
