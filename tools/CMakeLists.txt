@@ -185,3 +185,17 @@ if(DEXROT_BUILD_TESTS)
   set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
                        PROPERTIES LABELS adversarial)
 endif()
+
+# The search for a counterexample to T.corrected [simple_cycle] (issue 18;
+# tools/search/corrected_search.cpp, proofs/MODEL.md section 14). ctest runs a
+# small default size; the real runs are in MODEL.md.
+if(DEXROT_BUILD_TOOLS)
+  add_executable(dexrot_corrected_search search/corrected_search.cpp)
+  target_link_libraries(dexrot_corrected_search PRIVATE dexrot::claims dexrot::io CLI11::CLI11)
+  if(DEXROT_BUILD_TESTS)
+    add_test(NAME corrected_search_smoke
+             COMMAND bash -c "set -eo pipefail; \"$0\" -n 3 | tee \"$1\"; grep -q 'near_tangential_symmetric | 3' \"$1\"; grep -q 'counterexamples to T.corrected' \"$1\""
+                     $<TARGET_FILE:dexrot_corrected_search> ${CMAKE_CURRENT_BINARY_DIR}/corrected_search_smoke.txt)
+    set_tests_properties(corrected_search_smoke PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -6,7 +6,7 @@
 # core's preconditions (errors.hpp) and the typed three-way answers (sign.hpp).
 include(GoogleTest)
 
-foreach(name events_test regions_test survival_test friction_test small_rational_test errors_test
+foreach(name events_test regions_test survival_test closed_walks_test friction_test small_rational_test errors_test
              sign_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)

@@ -11,6 +11,7 @@
 #include "dexrot/gait.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 #include "dexrot/io/ops_robust.hpp"
+#include "dexrot/closed_walks.hpp"
 #include "dexrot/survival.hpp"
 
 #include <map>
@@ -77,6 +78,13 @@ struct Decided {
     }
     return w;
   }
+  /// Undecided by the survival sets (the round limit): the hypothesis is not
+  /// met, counted apart by family ("not met: undecided, family F"), never a pass.
+  Outcome undecided() const {
+    Outcome o = not_met("undecided after " + std::to_string(res.rounds) + " rounds");
+    o.tags = {"undecided", "undecided, family " + family};
+    return o;
+  }
   Outcome outcome(bool holds) const {
     Outcome o = met(holds, witness());
     o.tags.push_back("family " + family);
@@ -91,7 +99,7 @@ enum class TheoremReading { printed, printed_nonempty, chain, converse, chain_co
 
 Outcome check_theorem(const json& q, TheoremReading reading) {
   Decided d(q);
-  if (!d.decided()) return not_met("undecided after " + std::to_string(d.res.rounds) + " rounds");
+  if (!d.decided()) return d.undecided();
   switch (reading) {
     case TheoremReading::printed:
       if (!d.printed) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
@@ -119,7 +127,7 @@ Outcome check_theorem(const json& q, TheoremReading reading) {
 /// positive length, or a reflection centred inside its domain).
 Outcome check_corrected(const json& q) {
   Decided d(q);
-  if (d.res.verdict == RobustVerdict::undecided) return not_met("undecided by the survival sets");
+  if (d.res.verdict == RobustVerdict::undecided) return d.undecided();
   const bool certified = d.res.cycle && d.res.cycle->positive_length;
   if (!certified && !d.res.cycle_search_complete) return not_met("the cycle search ran out of budget");
   Outcome o = d.outcome(certified == d.robust());
@@ -128,11 +136,64 @@ Outcome check_corrected(const json& q) {
   return o;
 }
 
+/// T.corrected [post_fixed]: robust iff some K (per node a finite union of
+/// intervals) of positive length satisfies K subset F(K), F the one-round
+/// operator W -> W_0 intersect U (domain intersect map^{-1}(W)) (closed_walks.hpp).
+/// "If" is coinduction (K subset W_inf); "only if" takes K = W_inf at the
+/// fixpoint. Tested against the survival sets: robust => W_inf is post-fixed
+/// with positive length (and a simple-cycle certificate's orbit is post-fixed
+/// and inside W_inf); zero_length => W_inf is post-fixed without length; not
+/// robust => none of the (last 64) W_m before the empty round is post-fixed
+/// (it would lie in the empty W_inf).
+Outcome check_post_fixed(const json& q) {
+  Decided d(q);
+  if (d.res.verdict == RobustVerdict::undecided) return d.undecided();
+  SetOps<Q> ops = d.g.ops();
+  bool holds = true;
+  json w = d.witness();
+  const auto& Winf = d.res.W.back();
+  if (d.res.fixpoint) {
+    const bool post = is_post_fixed(d.g, Winf), length = has_length(d.g, Winf);
+    holds = post && length == d.robust();
+    w["W_inf_post_fixed"] = post;
+    if (d.res.cycle && d.res.cycle->positive_length) {
+      ClosedWalk<Q> cw{d.res.cycle->start, d.res.cycle->links, d.res.cycle->lap, d.res.cycle->domain,
+                       d.res.cycle->invariant, true};
+      std::vector<IntervalSet<Q>> K = walk_orbit(d.g, cw);
+      bool inside = true;
+      for (std::size_t a = 0; a < K.size(); ++a) inside = inside && ops.subset(K[a], Winf[a]);
+      const bool orbit_post = is_post_fixed(d.g, K);
+      w["certificate_orbit_post_fixed"] = orbit_post;
+      w["certificate_orbit_in_W_inf"] = inside;
+      holds = holds && orbit_post && inside;
+    }
+  } else {  // emptied at round M (not robust), or robust by a certificate before the fixpoint
+    if (d.robust()) {
+      ClosedWalk<Q> cw{d.res.cycle->start, d.res.cycle->links, d.res.cycle->lap, d.res.cycle->domain,
+                       d.res.cycle->invariant, true};
+      std::vector<IntervalSet<Q>> K = walk_orbit(d.g, cw);
+      holds = is_post_fixed(d.g, K) && has_length(d.g, K);
+      w["certificate_orbit_post_fixed"] = holds;
+    } else {
+      const std::size_t last = d.res.W.size() - 1;  // W[last] is empty; the 64 rounds before it are tried
+      for (std::size_t m = last > 64 ? last - 64 : 0; m < last; ++m)
+        if (has_length(d.g, d.res.W[m]) && is_post_fixed(d.g, d.res.W[m])) {
+          holds = false;
+          w["post_fixed_round"] = m;
+        }
+    }
+  }
+  Outcome o = d.outcome(holds);
+  o.tags.push_back(d.robust() ? "robust" : std::string(verdict_name(d.res.verdict)));
+  return o;
+}
+
 /// T.n_bound on actual chains: from a point of W_inf at every node, the chain
 /// that always takes the first valid step (l counterclockwise after k) landing
 /// in W_inf repeats a triple within n iterations.
 Outcome check_n_bound_actual(const json& q, bool cycle_length) {
   Decided d(q);
+  if (d.res.verdict == RobustVerdict::undecided) return d.undecided();
   if (!d.res.fixpoint) return not_met("no fixpoint");
   std::size_t worst = 0, starts = 0;
   json worst_chain;
@@ -501,6 +562,13 @@ std::vector<Claim> robust_claims() {
                "lap map is the identity on a domain of positive length, or a reflection centred inside its domain",
                "robust", E::to_find_out, robust_query, check_corrected, {"robust", "not robust"}});
   c.back().headline = "dexrot's corrected statement";
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.corrected", "post_fixed",
+               "robust iff some K (per node a finite union of intervals) of positive length satisfies K subset F(K), F "
+               "the one-round operator W -> W_0 intersect U (domain intersect map^{-1}(W)): checked against the "
+               "survival sets (W_inf post-fixed exactly when robust or zero_length, a certificate's orbit post-fixed "
+               "and inside W_inf, no W_m before the empty round post-fixed)",
+               "robust", E::to_find_out, robust_query, check_post_fixed, {"robust", "not_robust"}});
   c.back().assesses_degeneracy = true;
   c.push_back({"T.n_bound", "actual_chain",
                "from W_inf, the chain taking the first valid step (l counterclockwise after k) into W_inf repeats a "

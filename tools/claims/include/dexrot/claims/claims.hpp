@@ -26,7 +26,10 @@ struct Outcome {
   bool hypothesis = false;       ///< the instance meets the claim's hypothesis
   bool holds = true;             ///< the conclusion holds (meaningful when hypothesis)
   json witness = json::object(); ///< exact values showing what was found
-  std::vector<std::string> tags; ///< sub-cases reached (reported, some required)
+  /// Sub-cases reached (reported, some required). An outcome that did not
+  /// meet its hypothesis may carry tags too: counted apart as "not met: <tag>"
+  /// (e.g. the cases the survival sets left undecided, by family).
+  std::vector<std::string> tags;
   /// Degeneracies of the instance (a contact on a vertex, a right angle,
   /// parallel or perpendicular edges, ...), for claims that assess them
   /// (`assesses_degeneracy`). A failure counts for the headline only when a

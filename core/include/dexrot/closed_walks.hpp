@@ -1,0 +1,215 @@
+// closed_walks.hpp - the survival operator F as a named piece, post-fixed
+// sets (T.corrected [post_fixed]) and closed walks of steps with their lap
+// maps (T.corrected [simple_cycle], its counterexample search).
+//
+// F is one round of survival.hpp's iteration:
+//
+//   F(W)(T) = W_0(T) intersect U_{links T -> T'} (domain intersect map^{-1}(W(T'))),
+//
+// so W_{m+1} = F(W_m) and W_inf is the greatest fixpoint of F. A family K of
+// sets (per node a finite union of intervals) is POST-FIXED when K subset
+// F(K): every point of K has a valid step landing in K. Then K subset W_m for
+// every m (induction: K subset W_0, and K subset W_m gives K subset F(K)
+// subset F(W_m) = W_{m+1}), so K subset W_inf (coinduction). Conversely
+// W_inf itself is post-fixed when the iteration reaches its fixpoint. Hence
+// "robust iff some post-fixed K has positive length" (T.corrected
+// [post_fixed]), and a certificate of robustness is any post-fixed K of
+// positive length, checkable in one round.
+//
+// A closed walk of links (nodes may repeat) at node s has a lap map (the
+// composition of the steps' isometries, x -> +-x + c) and a lap domain D (the
+// starts from which every step is valid: an interval, an intersection of
+// intervals pulled back by isometries). Its invariant interval J is D when the
+// lap is the identity, D intersect lap(D) when it is a reflection (non-empty
+// iff the centre c/2 lies in D), and empty for a translation with c != 0
+// (survival.hpp's cycle certificates are the simple walks). An invariant J
+// of positive length gives a post-fixed K: J and its images along the walk.
+//
+// Each step has slope -1 in arc length (step_map.hpp), so a walk of m links
+// has slope (-1)^m: odd walks reflect, even walks translate.
+#pragma once
+
+#include "dexrot/survival.hpp"
+
+#include <functional>
+
+namespace dexrot {
+
+/// One round of the survival iteration: F(W) (W indexed by node).
+template <class FT>
+std::vector<IntervalSet<FT>> survival_round(const StepGraph<FT>& g, const std::vector<IntervalSet<FT>>& W) {
+  SetOps<FT> ops = g.ops();
+  std::vector<IntervalSet<FT>> out(g.nodes().size());
+  for (std::size_t a = 0; a < g.nodes().size(); ++a) {
+    IntervalSet<FT> alive;
+    for (std::size_t li : g.nodes()[a].out) alive = ops.unite(alive, step_preimage(g, li, W.at(g.target(li))));
+    out[a] = ops.intersect(alive, g.nodes()[a].W0);
+  }
+  return out;
+}
+
+/// K subset F(K): every point of K has a valid step landing in K.
+template <class FT>
+bool is_post_fixed(const StepGraph<FT>& g, const std::vector<IntervalSet<FT>>& K) {
+  SetOps<FT> ops = g.ops();
+  const std::vector<IntervalSet<FT>> FK = survival_round(g, K);
+  for (std::size_t a = 0; a < K.size(); ++a)
+    if (!ops.subset(K[a], FK[a])) return false;
+  return true;
+}
+
+/// Some node's set has positive length.
+template <class FT>
+bool has_length(const StepGraph<FT>& g, const std::vector<IntervalSet<FT>>& K) {
+  SetOps<FT> ops = g.ops();
+  for (const auto& s : K)
+    if (ops.has_length(s)) return true;
+  return false;
+}
+
+enum class LapKind { identity, translation, reflection };
+
+constexpr std::string_view lap_kind_name(LapKind k) {
+  switch (k) {
+    case LapKind::identity: return "identity";
+    case LapKind::translation: return "translation";
+    case LapKind::reflection: return "reflection";
+  }
+  return "unknown";
+}
+
+template <class FT>
+LapKind lap_kind(const Isometry<FT>& f) {
+  if (f.slope == Sign::negative) return LapKind::reflection;
+  return f.offset.is_zero() ? LapKind::identity : LapKind::translation;
+}
+
+/// The invariant interval of a lap f on its domain D: D (identity), D
+/// intersect f(D) (reflection), empty (a translation with c != 0).
+template <class FT>
+Interval<FT> lap_invariant(const IntervalOps<FT>& iops, const Isometry<FT>& f, const Interval<FT>& D) {
+  switch (lap_kind(f)) {
+    case LapKind::identity: return D;
+    case LapKind::reflection: return iops.intersect(D, iops.image(D, f));
+    case LapKind::translation: break;
+  }
+  return Interval<FT>::closed(RootSpan<FT>(FT(1)), RootSpan<FT>(FT(0)));  // empty
+}
+
+/// A closed walk of links at node `start`, with its lap and lap domain.
+template <class FT>
+struct ClosedWalk {
+  std::size_t start = 0;
+  std::vector<std::size_t> links;
+  Isometry<FT> lap;
+  Interval<FT> domain;
+  Interval<FT> invariant;
+  bool positive_length = false;  ///< the invariant interval has positive length
+  LapKind kind() const { return lap_kind(lap); }
+};
+
+/// The sets K of a walk's invariant interval J and its images along the
+/// walk (J at the start, then each step's image): post-fixed when J is
+/// invariant (each point of K has the walk's next step into K).
+template <class FT>
+std::vector<IntervalSet<FT>> walk_orbit(const StepGraph<FT>& g, const ClosedWalk<FT>& w) {
+  SetOps<FT> ops = g.ops();
+  IntervalOps<FT> iops(g.basis());
+  std::vector<IntervalSet<FT>> K(g.nodes().size());
+  Interval<FT> J = w.invariant;
+  std::size_t at = w.start;
+  for (std::size_t li : w.links) {
+    K[at] = ops.unite(K[at], ops.single(J));
+    J = iops.image(J, g.links()[li].map);
+    at = g.target(li);
+  }
+  return K;
+}
+
+/// Depth-first enumeration of closed walks at each start node of at most
+/// `max_links` links whose lap domain has positive length. `simple`: no node
+/// twice (each simple cycle once per node on it, at that node: `rooted_once`
+/// keeps only the walk at its smallest node). `visit(walk)` returns true to
+/// stop. `budget` bounds the links tried; returns false when it ran out.
+template <class FT>
+struct WalkSearch {
+  std::size_t max_links = 0;  ///< 0: the number of nodes (every simple cycle)
+  bool simple = true;
+  bool rooted_once = true;
+  std::size_t budget = 200000;
+};
+
+template <class FT, class Visit>
+bool for_each_closed_walk(const StepGraph<FT>& g, const WalkSearch<FT>& opt, Visit&& visit) {
+  const IntervalOps<FT> iops(g.basis());
+  const std::size_t N = g.nodes().size();
+  const std::size_t max_links = opt.max_links ? opt.max_links : N;
+  std::size_t tried = 0;
+  bool out_of_budget = false, stop = false;
+  std::vector<bool> on_path(N, false);
+  std::vector<std::size_t> path;
+  for (std::size_t s = 0; s < N && !stop && !out_of_budget; ++s) {
+    std::function<void(std::size_t, const Isometry<FT>&, const Interval<FT>&)> dfs =
+        [&](std::size_t at, const Isometry<FT>& to_here, const Interval<FT>& dom) {
+          for (std::size_t li : g.nodes()[at].out) {
+            if (stop) return;
+            if (++tried > opt.budget) {
+              out_of_budget = true;
+              return;
+            }
+            const StepLink<FT>& L = g.links()[li];
+            const std::size_t b = g.target(li);
+            if (opt.simple && opt.rooted_once && b < s) continue;
+            if (opt.simple && b != s && on_path[b]) continue;
+            Interval<FT> d2 = iops.intersect(dom, iops.image(L.domain, to_here.inverse()));
+            if (!iops.has_length(d2)) continue;
+            Isometry<FT> f = then(to_here, L.map);
+            path.push_back(li);
+            if (b == s) {
+              ClosedWalk<FT> w;
+              w.start = s;
+              w.links = path;
+              w.lap = f;
+              w.domain = d2;
+              w.invariant = lap_invariant(iops, f, d2);
+              w.positive_length = !iops.is_empty(w.invariant) && iops.has_length(w.invariant);
+              stop = visit(static_cast<const ClosedWalk<FT>&>(w));
+            }
+            if (!stop && path.size() < max_links && (b != s || !opt.simple)) {
+              on_path[b] = true;
+              dfs(b, f, d2);
+              on_path[b] = b == s;
+            }
+            path.pop_back();
+            if (out_of_budget) return;
+          }
+        };
+    on_path[s] = true;
+    dfs(s, Isometry<FT>{Sign::positive, {}}, Interval<FT>::everything());
+    on_path[s] = false;
+  }
+  return !out_of_budget;
+}
+
+/// The first closed walk (nodes may repeat) of at most max_links links with
+/// an invariant interval of positive length; `complete` says whether every
+/// walk up to that length was tried.
+template <class FT>
+std::optional<ClosedWalk<FT>> find_walk_certificate(const StepGraph<FT>& g, std::size_t max_links, std::size_t budget,
+                                                    bool* complete) {
+  std::optional<ClosedWalk<FT>> found;
+  WalkSearch<FT> opt;
+  opt.max_links = max_links;
+  opt.simple = false;
+  opt.rooted_once = false;
+  opt.budget = budget;
+  bool done = for_each_closed_walk(g, opt, [&](const ClosedWalk<FT>& w) {
+    if (!w.positive_length) return false;
+    found = w;
+    return true;
+  });
+  if (complete) *complete = done || found.has_value();
+  return found;
+}
+
+}  // namespace dexrot
