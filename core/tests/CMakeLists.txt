@@ -3,11 +3,12 @@
 # robust-rotation decision (root spans, interval sets, step maps, SPEC 2d),
 # the fast exact field SmallRational with its filtered orientation (the
 # filter's outward steps are tested in fuzz/float_orientation_test), the
-# core's preconditions (errors.hpp) and the typed three-way answers (sign.hpp).
+# core's preconditions (errors.hpp), the typed three-way answers (sign.hpp) and
+# the multiquadratic field of edge lengths (multiquadratic.hpp).
 include(GoogleTest)
 
 foreach(name events_test regions_test survival_test friction_test small_rational_test errors_test
-             sign_test)
+             sign_test multiquadratic_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 // ops_gait.cpp - the oracle op `gait` (section 2.2; see ops_blocking.hpp).
 #include "dexrot/gait.hpp"
+#include "dexrot/gait_field.hpp"
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 
@@ -116,6 +117,11 @@ template <class FT>
 json gait_op(const json& query) {
   // The fixed fingers are validated by the core (Grip): on their edges, edges not parallel.
   GaitRequest<FT> q = gait_request<FT>(query);
+  // Robust and exact modes on irrational lengths: the body frame in the
+  // multiquadratic field of the edge lengths (gait_field.hpp), so a blocked
+  // step never stops "irrational". Rational lengths keep the rational run.
+  if (q.mode != GaitMode::slip && !gait_field_is_rational(q.poly, q.P, q.Q))
+    return to_json(run_gait_in_field(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps), q.mode);
   return to_json(run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps), q.mode);
 }
 
@@ -135,6 +141,8 @@ json to_json(const GaitResult<FT>& r, GaitMode mode) {
 }
 template json to_json(const GaitResult<Rational>&, GaitMode);
 template json to_json(const GaitResult<CppRational>&, GaitMode);
+template json to_json(const GaitResult<Multiquadratic<Rational>>&, GaitMode);
+template json to_json(const GaitResult<Multiquadratic<CppRational>>&, GaitMode);
 
 namespace {
 

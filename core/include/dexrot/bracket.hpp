@@ -1,12 +1,16 @@
 // bracket.hpp - rational brackets of a surd: rationals lo < |x| < hi around a
-// nonzero a + b sqrt(r), as close as asked (bisection with exact comparisons).
-// Used where an algorithm may stop anywhere short of an irrational event (the
-// non-robust gait's precalculated slip, gait.hpp) and by the claim checks that
-// sample the motion on either side of an event.
+// nonzero a + b sqrt(r), as close as asked (bisection with exact comparisons),
+// and the simplest rational of an interval (continued fractions: the least
+// denominator). Used where an algorithm may stop anywhere short of an
+// irrational event (the non-robust gait's precalculated slip, gait.hpp: it
+// stops at the simplest rational of the allowed interval, so the stop's digits
+// depend on the tolerance, not on the size of the event's surd) and by the
+// claim checks that sample the motion on either side of an event.
 #pragma once
 
 #include "dexrot/surd.hpp"
 
+#include <optional>
 #include <utility>
 
 namespace dexrot {
@@ -75,6 +79,37 @@ template <class FT>
 FT rational_beyond(const Surd<FT>& x, int bits) {
   FT hi = bracket_magnitude(x, bits).second;
   return x.sign() == Sign::negative ? FT(-hi) : hi;
+}
+
+/// floor(x) for x >= 0.
+template <class FT>
+FT floor_nonnegative(const FT& x) {
+  using boost::multiprecision::denominator;
+  using boost::multiprecision::numerator;
+  return FT(numerator(x) / denominator(x));
+}
+
+/// The rational with the least denominator in the open (lo, hi), 0 <= lo < hi
+/// (hi empty: infinity); among those the least numerator (Stern-Brocot).
+template <class FT>
+FT simplest_between(FT lo, std::optional<FT> hi) {
+  // Continued fractions: lo < x < hi (hi empty = infinity).
+  FT n = floor_nonnegative(lo) + FT(1);
+  if (!hi || n < *hi) return n;
+  FT f = floor_nonnegative(lo);  // lo, hi in [f, f + 1]
+  std::optional<FT> inv_hi_lo;     // 1/(lo - f): infinity when lo == f
+  if (f < lo) inv_hi_lo = FT(1) / (lo - f);
+  return f + FT(1) / simplest_between(FT(1) / (*hi - f), inv_hi_lo);
+}
+
+/// The simplest rational (least denominator) strictly between 0 and x, within
+/// |x| 2^-bits of x (x != 0 irrational or rational): the simplest of the open
+/// interval (lo, lo') of two lower brackets of |x|, lo' the finer one.
+template <class FT>
+FT simplest_short_of(const Surd<FT>& x, int bits) {
+  const FT lo = bracket_magnitude(x, bits).first, lo_fine = bracket_magnitude(x, bits + 8).first;
+  const FT s = lo < lo_fine ? simplest_between(lo, std::optional<FT>(lo_fine)) : lo;
+  return x.sign() == Sign::negative ? FT(-s) : s;
 }
 
 }  // namespace dexrot

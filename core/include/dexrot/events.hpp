@@ -424,6 +424,15 @@ Pose<Surd<FT>> event_pose(const Grip<FT>& grip, const TrackingEvent<FT>& ev) {
   return event_pose(grip, ev.t);
 }
 
+/// The rotation e^{i arg z} (z != 0) when its cosine and sine lie in FT, i.e.
+/// |z|^2 is a square in FT (multiquadratic.hpp overloads it for its fields).
+template <class FT>
+std::optional<Rotation<FT>> unit_rotation(const Vec2<FT>& z) {
+  std::optional<FT> m = exact_sqrt(squared_length(z));
+  if (!m) return std::nullopt;
+  return Rotation<FT>{FT(z.x / *m), FT(z.y / *m)};
+}
+
 /// The rational pose at a blocked event (or a tie that contains one) when the
 /// blocked rotation is rational, i.e. |z|^2 is a rational square; std::nullopt
 /// when cos, sin are irrational (use event_pose for the exact surd pose) or
@@ -431,10 +440,9 @@ Pose<Surd<FT>> event_pose(const Grip<FT>& grip, const TrackingEvent<FT>& ev) {
 template <class FT>
 std::optional<Pose<FT>> blocked_pose(const Grip<FT>& grip, const TrackingEvent<FT>& ev) {
   if (!ev.rotation) return std::nullopt;
-  const Vec2<FT>& z = *ev.rotation;
-  std::optional<FT> m = exact_sqrt(squared_length(z));
-  if (!m) return std::nullopt;
-  return grip.pose_for(Rotation<FT>{FT(z.x / *m), FT(z.y / *m)});
+  std::optional<Rotation<FT>> R = unit_rotation(*ev.rotation);
+  if (!R) return std::nullopt;
+  return grip.pose_for(*R);
 }
 
 }  // namespace dexrot

@@ -43,6 +43,11 @@ Sign sign_of(const boost::multiprecision::detail::expression<Tag, A1, A2, A3, A4
   return sign_of(Value(e));
 }
 
+/// The rational backends (numerator and denominator exist); the
+/// multiquadratic fields (multiquadratic.hpp) are exact ordered fields too, but not this.
+template <class FT>
+concept RationalField = requires(const FT& x) { boost::multiprecision::numerator(x); };
+
 template <class FT>
 FT square(const FT& x) {
   return x * x;

@@ -18,6 +18,7 @@
 // polynomial gcds and Sturm sequences). No floating point anywhere.
 #pragma once
 
+#include "dexrot/bracket.hpp"
 #include "dexrot/force_closure.hpp"
 
 #include <algorithm>
@@ -402,25 +403,7 @@ void isolate_roots(const Poly<FT>& p, const std::vector<Poly<FT>>& sturm, const 
   isolate_roots(p, sturm, m, b, out);
 }
 
-/// floor(x) for x >= 0.
-template <class FT>
-FT floor_nonnegative(const FT& x) {
-  using boost::multiprecision::denominator;
-  using boost::multiprecision::numerator;
-  return FT(numerator(x) / denominator(x));
-}
-
-/// The rational with the least denominator in the open (lo, hi), 0 <= lo < hi.
-template <class FT>
-FT simplest_between(FT lo, std::optional<FT> hi) {
-  // Continued fractions: lo < x < hi (hi empty = infinity).
-  FT n = floor_nonnegative(lo) + FT(1);
-  if (!hi || n < *hi) return n;
-  FT f = floor_nonnegative(lo);  // lo, hi in [f, f + 1]
-  std::optional<FT> inv_hi_lo;     // 1/(lo - f): infinity when lo == f
-  if (f < lo) inv_hi_lo = FT(1) / (lo - f);
-  return f + FT(1) / simplest_between(FT(1) / (*hi - f), inv_hi_lo);
-}
+// floor_nonnegative and simplest_between (the continued-fraction choice) live in bracket.hpp.
 
 /// The simplest rational in r's open interval (either sign).
 template <class FT>

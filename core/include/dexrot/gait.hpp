@@ -142,9 +142,7 @@ std::string tied_names(const TrackingEvent<FT>& ev) {
 /// The rational rotation of direction z, if |z| is rational.
 template <class FT>
 std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
-  std::optional<FT> m = exact_sqrt(squared_length(z));
-  if (!m) return std::nullopt;
-  return Rotation<FT>{FT(z.x / *m), FT(z.y / *m)};
+  return unit_rotation(z);
 }
 
 }  // namespace detail
@@ -269,7 +267,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
       } else if (auto tr = ev.t.value.rational()) {
         R_end = rotation_from_half_tangent(*tr);
       } else {
-        R_end = rotation_from_half_tangent(rational_short_of(ev.t.value, 32));
+        R_end = rotation_from_half_tangent(simplest_short_of(ev.t.value, 32));
         step.stopped_short = true;
       }
       const bool moved = !leaves_at_once;

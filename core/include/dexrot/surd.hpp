@@ -171,6 +171,12 @@ class Surd {
       r_ = 0;
       return;
     }
+    // Over a field that is not Q (multiquadratic.hpp) the surd stays as given:
+    // its sign and comparisons are exact all the same (sign_of_surd).
+    if constexpr (RationalField<FT>) canonicalise();
+  }
+
+  void canonicalise() {
     // The canonical form: y = b sqrt(r) is determined by the value (x = a + y
     // with a, y^2 rational, y irrational), so q = y^2 = b^2 r is too. With
     // q = n/d in lowest terms, sqrt(q) = sqrt(n d)/d, and square_split(n d) =

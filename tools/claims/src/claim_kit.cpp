@@ -120,6 +120,33 @@ std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const Cyc
   return out;
 }
 
+std::variant<SafeStart, std::string> safe_rational_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c,
+                                                         const Q& lambda) {
+  auto st = safe_start(g, c, lambda);
+  auto* why = std::get_if<std::string>(&st);
+  if (!why || *why != "irrational start") return st;
+  const Interval<Q>& J = c.invariant;
+  IntervalOps<Q> ops(g.basis());
+  const RootSpan<Q>& L = g.lengths().length(g.nodes()[c.start].t.j);
+  const RootSpan<Q> target = J.lo.x + lambda * (J.hi.x - J.lo.x);
+  Q a(0), b(1);  // J lies on the edge: 0 <= sigma <= L
+  for (int n = 0; n < 256; ++n) {
+    const Q mid = (a + b) / 2;
+    const RootSpan<Q> x = mid * L;
+    if (ops.contains(J, x)) {
+      SafeStart out;
+      out.sigma = x;
+      out.s = mid;
+      out.edges = edge_sequence(g, c.start, c.links);
+      out.edges.resize(c.links.size());
+      out.sense = g.links()[c.links.front()].rotation.sense;
+      return out;
+    }
+    (compare(g.basis(), x, target) == Comparison::smaller ? a : b) = mid;
+  }
+  return std::string("no rational start found in the invariant interval");
+}
+
 bool in_unit_interval(const Q& s) { return sign_of(s) != Sign::negative && sign_of(s - 1) != Sign::positive; }
 
 }  // namespace dexrot::claims

@@ -9,6 +9,7 @@
 
 #include "dexrot/events.hpp"
 #include "dexrot/gait.hpp"
+#include "dexrot/gait_field.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 #include "dexrot/io/ops_robust.hpp"
 #include "dexrot/survival.hpp"
@@ -251,13 +252,17 @@ Outcome check_step_map(const json& q) {
 
 // ------------------------------------------------------------ T.gait_agrees
 
-/// Rational-length polygons (every pose of a chain rational): tangential,
-/// Pythagorean or rectangles, with a random start position.
+/// Rational-length polygons (tangential, Pythagorean or rectangles) and, as
+/// often, polygons with irrational edge lengths (integer triangles of every
+/// angle kind, hull quadrilaterals; the gait then runs in the multiquadratic
+/// field of the edge lengths, gait_field.hpp), with a random start position.
 json gait_model_query(Source& src) {
   std::vector<Pt> verts;
-  switch (src.pick(3)) {
+  switch (src.pick(5)) {
     case 0: verts = gen_tangential_polygon(src, 6); break;
     case 1: verts = gen_pythagorean_polygon(src, 5); break;
+    case 3: verts = gen_triangle(src, AngleKind::any, AngleKind::any); break;
+    case 4: verts = gen_hull_polygon(src, 4, 8); break;
     default: {  // rectangles, half of them squares (robust: an identity lap)
       Q w(1 + src.range(0, 3)), h = src.coin() ? w : Q(1 + src.range(0, 3));
       verts = {Pt(Q(0), Q(0)), Pt(w, Q(0)), Pt(w, h), Pt(Q(0), h)};
@@ -271,17 +276,53 @@ json gait_model_query(Source& src) {
   return q;
 }
 
+/// The blocked configuration of node a at edge parameter s (V on e_j, W its
+/// foot on e_k) and a request of 1000 turns in the sense `sense`.
+struct GaitStart {
+  Pt V, W;
+  AngleValue<Q> request;
+};
+GaitStart gait_start(const StepGraph<Q>& g, std::size_t a, const Q& s, Sign sense) {
+  const auto& poly = g.polygon();
+  const EdgeTriple t = g.nodes()[a].t;
+  GaitStart out{poly.edge_point(t.j, s), Pt(), AngleValue<Q>::zero()};
+  out.W = foot(out.V, poly.edge_line(t.k));
+  out.request.turns = 1000;
+  if (sense == Sign::negative) out.request = -out.request;
+  return out;
+}
+
 /// Runs the robust four-finger gait from the blocked configuration of node a
 /// at sigma along `seq` for at most max_steps steps, in the sense `sense`.
 GaitResult<Q> gait_from(const StepGraph<Q>& g, std::size_t a, const Q& s, const std::vector<std::size_t>& seq,
                         Sign sense, std::size_t max_steps) {
-  const auto& poly = g.polygon();
-  const EdgeTriple t = g.nodes()[a].t;
-  Pt V = poly.edge_point(t.j, s), W = foot(V, poly.edge_line(t.k));
-  AngleValue<Q> request = AngleValue<Q>::zero();
-  request.turns = 1000;
-  if (sense == Sign::negative) request = -request;
-  return run_gait(poly, seq, V, W, request, GaitMode::robust, max_steps);
+  const GaitStart st = gait_start(g, a, s, sense);
+  return run_gait(g.polygon(), seq, st.V, st.W, st.request, GaitMode::robust, max_steps);
+}
+
+/// What T.gait_agrees reads of a run: its steps, blocked steps and stop.
+struct GaitSummary {
+  std::size_t steps = 0, blocked = 0;
+  bool reached = false;
+  GaitStop stop = GaitStop::none;
+  std::string reason;
+};
+template <class FT>
+GaitSummary summarise(const GaitResult<FT>& r) {
+  GaitSummary out{r.steps.size(), 0, r.reached, r.stop, r.reason};
+  for (const auto& st : r.steps) out.blocked += reaches(st.event, EventKind::blocked_j) ? 1 : 0;
+  return out;
+}
+
+/// gait_from, exact on every rational polygon: over the rationals when the
+/// edge lengths are rational, else in the multiquadratic field of the edge
+/// lengths (gait_field.hpp).
+GaitSummary exact_gait_from(const StepGraph<Q>& g, std::size_t a, const Q& s, const std::vector<std::size_t>& seq,
+                            Sign sense, std::size_t max_steps) {
+  const GaitStart st = gait_start(g, a, s, sense);
+  if (gait_field_is_rational(g.polygon(), st.V, st.W))
+    return summarise(run_gait(g.polygon(), seq, st.V, st.W, st.request, GaitMode::robust, max_steps));
+  return summarise(run_gait_in_field(g.polygon(), seq, st.V, st.W, st.request, GaitMode::robust, max_steps));
 }
 
 bool one_sense(const StepGraph<Q>& g, const std::vector<std::size_t>& links) {
@@ -298,22 +339,25 @@ Outcome check_gait_agrees(const json& q) {
   Decided d(q);
   const std::size_t a = q.at("start").at("node").get<std::size_t>();
   const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
-  if (d.g.basis().size() > 1) return not_met("irrational edge lengths: the gait's poses are not all rational");
+  // Both kinds of polygon are counted: on irrational lengths the gait runs in
+  // the field of the edge lengths (exact_gait_from), never stopping "irrational".
+  const char* lengths = d.g.basis().size() > 1 ? "irrational lengths" : "rational lengths";
   SetOps<Q> ops = d.g.ops();
   json w = {{"oracle", d.oracle()}};
   if (d.robust() && d.res.cycle && d.res.cycle->positive_length) {
     // Survivors: a rational point of the certificate's invariant interval, around the cycle.
     const auto& c = *d.res.cycle;
-    auto st = safe_start(d.g, c, lambda);
+    auto st = safe_rational_start(d.g, c, lambda);
     if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
     const SafeStart& ss = std::get<SafeStart>(st);
     if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
-    GaitResult<Q> r = gait_from(d.g, c.start, ss.s, ss.edges, ss.sense, 100);
+    GaitSummary r = exact_gait_from(d.g, c.start, ss.s, ss.edges, ss.sense, 100);
     w["start"] = ss.sigma.text(d.g.basis());
-    w["steps"] = r.steps.size();
+    w["steps"] = r.steps;
     w["reason"] = r.reason;
-    Outcome o = met(r.steps.size() == 100 && r.stop == GaitStop::step_limit, w);
+    Outcome o = met(r.steps == 100 && r.stop == GaitStop::step_limit, w);
     o.tags.push_back("survives 100 steps");
+    o.tags.push_back(lengths);
     return o;
   }
   // Dying: the start's level m (x in W_m, not in W_{m+1}) and the model's chain of m steps.
@@ -333,16 +377,16 @@ Outcome check_gait_agrees(const json& q) {
   if (d.g.nodes()[at].out.empty()) return not_met("the chain ends at a triple without Lemma 5 steps");
   links.push_back(d.g.nodes()[at].out.front());  // the step that must fail
   if (!one_sense(d.g, links)) return not_met("the chain mixes senses (the gait turns one way)");
-  GaitResult<Q> r = gait_from(d.g, a, s, edge_sequence(d.g, a, links), d.g.links()[links.front()].rotation.sense, m + 1);
-  std::size_t blocked = 0;
-  for (const auto& st : r.steps) blocked += reaches(st.event, EventKind::blocked_j) ? 1 : 0;
-  const bool failed_last = !r.reached && r.stop != GaitStop::step_limit && blocked == m;
+  GaitSummary r =
+      exact_gait_from(d.g, a, s, edge_sequence(d.g, a, links), d.g.links()[links.front()].rotation.sense, m + 1);
+  const bool failed_last = !r.reached && r.stop != GaitStop::step_limit && r.blocked == m;
   w["start"] = x0.text(d.g.basis());
   w["level"] = m;
-  w["gait_steps"] = r.steps.size();
+  w["gait_steps"] = r.steps;
   w["reason"] = r.reason;
   Outcome o = met(failed_last, w);
   o.tags.push_back("dies where predicted");
+  o.tags.push_back(lengths);
   return o;
 }
 
@@ -515,8 +559,9 @@ std::vector<Claim> robust_claims() {
   c.back().assesses_degeneracy = true;
   c.back().case_factor = 10;  // about 1 failure in 1700 cases
   c.push_back({"T.gait_agrees", "model",
-               "on rational-length polygons the four-finger gait runs 100 steps from a start in W_inf, and from a "
-               "start in W_m minus W_{m+1} blocks exactly m times and fails at the next step",
+               "on rational polygons (rational or irrational edge lengths, the latter in the field of the lengths) the "
+               "four-finger gait runs 100 steps from a start in W_inf, and from a start in W_m minus W_{m+1} blocks "
+               "exactly m times and fails at the next step",
                "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
   c.back().headline = "the mechanics against the model";
   c.push_back({"A.finger_bound", "three_finger_revolves",

@@ -70,6 +70,11 @@ struct SafeStart {
 std::vector<std::size_t> edge_sequence(const StepGraph<Q>& g, std::size_t a, const std::vector<std::size_t>& links);
 
 std::variant<SafeStart, std::string> safe_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c, const Q& lambda);
+/// The same, but when the point at fraction lambda has an irrational edge
+/// parameter (irrational edge lengths), a rational one inside the interval
+/// near it instead (exact bisection on the edge parameter).
+std::variant<SafeStart, std::string> safe_rational_start(const StepGraph<Q>& g, const CycleCertificate<Q>& c,
+                                                         const Q& lambda);
 
 /// True iff 0 <= s <= 1.
 bool in_unit_interval(const Q& s);

@@ -15,6 +15,7 @@
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
 #include "dexrot/io/errors.hpp"
+#include "dexrot/multiquadratic.hpp"
 #include "dexrot/polygon.hpp"
 #include "dexrot/vec2.hpp"
 
@@ -143,6 +144,13 @@ nlohmann::json to_json(const FT& x) {
 template <class FT>
   requires std::is_same_v<FT, SmallRational>
 nlohmann::json to_json(const FT& x) {
+  return x.text();
+}
+
+/// An element of a multiquadratic field (the gait's body frame on irrational
+/// lengths) as RootSpan's text: "3/2", "1/2 - 3/4*sqrt(7) + sqrt(10)".
+template <class FT>
+nlohmann::json to_json(const Multiquadratic<FT>& x) {
   return x.text();
 }
 
