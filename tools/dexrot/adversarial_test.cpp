@@ -266,6 +266,44 @@ TEST(Adversarial, WorstGaitWithinTheBudget) {
   EXPECT_EQ(a["steps"].size(), 1024u);
 }
 
+// Slip mode (issue 19 item 2): each step stopped short of an irrational event
+// moves the carried contacts by a rotation whose half-angle tangent is the
+// simplest rational within 2^-32 of the event, so the values grow by a bounded
+// number of characters per step (the dyadic stop of before added about 29;
+// a rotation of height h adds about 2h to a point, so some growth per stopped
+// step is inherent to an exact rational stop). The estimate grows like
+// steps^2.5 and is compared with the time on the worst admitted query.
+json slip_gait(int steps) {
+  return json::parse(R"({"op":"gait","polygon":[[0,0],[3,0],[1,2]],"edges":[0,1,2],"P":["1","0"],"Q":["2","1"],)"
+                     R"("angle":{"z":["0","1"],"turns":100},"mode":"slip"})")
+      .update({{"max_steps", steps}});
+}
+
+TEST(Adversarial, WorstSlipGaitWithinTheBudget) {
+  int steps = 1;
+  while (io::work_estimate("gait", slip_gait(steps + 1)) <= io::default_budget) ++steps;
+  EXPECT_GE(steps, 64);
+  const std::uint64_t estimate = io::work_estimate("gait", slip_gait(steps));
+  // one unit is about a microsecond: three times the estimate, as for every bound here
+  json a = expect_bounded(slip_gait(steps), 3.0 * static_cast<double>(estimate) / 1e6, 8u << 20,
+                          "slip gait, one-digit triangle, the most steps the default budget admits");
+  ASSERT_EQ(code_of(a), "") << a.dump().substr(0, 300);
+  ASSERT_EQ(a["steps"].size(), static_cast<std::size_t>(steps));
+  // Values grow by at most 20 characters per stopped-short step (before: about 29).
+  std::size_t shorts = 0, longest = 0;
+  for (const auto& st : a["steps"]) {
+    shorts += st.contains("stopped_short");
+    for (const auto& p : st["end_contacts"])
+      for (const auto& c : p) longest = std::max(longest, c.get<std::string>().size());
+  }
+  EXPECT_GE(shorts, static_cast<std::size_t>(steps) / 2);
+  EXPECT_LE(longest, 30 + 20 * shorts);
+  expect_budget_refusal(slip_gait(steps + 1), "slip gait, one step more");
+  json at_max = slip_gait(1024);
+  at_max["budget"] = io::max_budget;
+  expect_budget_refusal(at_max, "slip gait, 1024 steps, the largest budget");
+}
+
 // The constant-work ops on the largest polygon a line holds.
 TEST(Adversarial, WorstConstantOpsOnTheLargestPolygon) {
   json poly = big_polygon(10000, 40, 1000000);

@@ -87,9 +87,26 @@ std::uint64_t work_estimate(std::string_view op, const json& query) {
     return saturating_mul(saturating_mul(n3, w) / 10, 256 + rounds) / 512 + saturating_mul(rounds, 70);
   }
   if (op == "gait") {
-    // Each step: one reach motion and its answer (values of the input's size, not growing with the steps).
+    // Each step: one reach motion and its answer. Robust and exact modes: the
+    // values keep the input's size (blocked configurations move by isometries),
+    // in the field of the edge lengths too; a step there costs about 4 times a
+    // rational one (1024 steps of the triangle (0,0),(7,0),(2,5): 4.8 s where
+    // the 13-14-15 triangle's take 1.4 s, the same loaded machine), and the
+    // estimate, read before the lengths are known, counts the field's cost.
     const std::uint64_t steps = count_field(query, "max_steps", 64, 1024);
-    return saturating_mul(steps, 200 + w / 20) + saturating_mul(n, w) / 40;
+    std::uint64_t units = saturating_mul(steps, 800 + w / 20) + saturating_mul(n, w) / 40;
+    // Slip mode: a step stopped short of an irrational event moves the body by
+    // a rotation of half-angle tangent the simplest rational within 2^-32 of
+    // the event (about 10 characters), so every carried value grows by about
+    // 14 characters per step and the work like steps^2.5 (measured on a
+    // one-digit triangle: 64 steps 1.0 s, 256 steps 24 s; adversarial_test
+    // compares estimate and time on the worst admitted query).
+    if (auto m = query.find("mode"); m != query.end() && *m == "slip") {
+      std::uint64_t r = 1;
+      while ((r + 1) * (r + 1) <= steps) ++r;  // isqrt(steps), steps <= 1024
+      units += saturating_mul(saturating_mul(30, steps * steps * r), w) / 84;
+    }
+    return units;
   }
   // motion, track, regions, reach, force_closure, ops: the polygon's
   // validation (n orientation tests) and a constant number of constructions.

@@ -1124,6 +1124,46 @@ TEST(Gait, ExactModeStopsAtTheRequest) {
   EXPECT_GT(cmp_ang(ang(b["total"]), Ang{vec(0, 1), 0}), 0);
 }
 
+// A.four_finger_gait on irrational edge lengths (issue 19 item 1): the
+// triangle (0,0), (7,0), (2,5) (sides 7, 5 sqrt 2, sqrt 29) is robust with the
+// invariant interval (5 sqrt 2 - sqrt 29, 7) on e1; its start V = (9/2, 5/2)
+// (the midpoint of e1, arc length 5/2 sqrt 2) with W its foot on e2. The
+// gait runs in the field of the lengths: 100 blocked steps, never "irrational".
+// Step 0 by hand: the end contacts E0 on e1 (x + y = 7), E1 on e2 (y = 5x/2)
+// at parameter 1 - 5 sqrt(58)/58, E2 its foot on e0; E0 - E1 = 35 sqrt(58)/116
+// (1, 1) is perpendicular to e1 and |E0 - E1|^2 = 35525/3364 = |P - Q|^2.
+TEST(Gait, RobustOnIrrationalLengthsRunsInTheFieldOfTheLengths) {
+  json q = query(
+      R"({"op":"gait","polygon":[[0,0],[7,0],[2,5]],"edges":[1,2,0],"P":["9/2","5/2"],"Q":["43/29","215/58"],"angle":{"z":["1","0"],"turns":-20},"max_steps":100})");
+  json a = ask(q);
+  ASSERT_EQ(code_of(a), "") << a.dump().substr(0, 300);
+  EXPECT_EQ(a["stop"], "step_limit") << a["reason"];
+  ASSERT_EQ(a["steps"].size(), 100u);
+  const json& s0 = a["steps"][0];
+  EXPECT_EQ(s0["rotation"], query(R"({"z":["3","-7"],"turns":-1})"));
+  EXPECT_EQ(s0["end_contacts"],
+            query(R"([["2 + 15/116*sqrt(58)","5 - 15/116*sqrt(58)"],["2 - 5/29*sqrt(58)","5 - 25/58*sqrt(58)"],["2 - 5/29*sqrt(58)","0"]])"));
+  std::size_t irrational = 0;
+  for (std::size_t n = 0; n < a["steps"].size(); ++n) {
+    const json& st = a["steps"][n];
+    EXPECT_EQ(st["event"], "blocked_j") << "step " << n;
+    ASSERT_TRUE(st.contains("end_contacts")) << "step " << n;
+    for (const auto& p : st["end_contacts"])
+      for (const auto& c : p) irrational += c.get<std::string>().find("sqrt") != std::string::npos;
+    if (n == 0) continue;  // hand-over: the fixed fingers are the previous end contacts 1 and 2
+    EXPECT_EQ(st["fixed"][0]["point"], a["steps"][n - 1]["end_contacts"][1]) << "step " << n;
+    EXPECT_EQ(st["fixed"][1]["point"], a["steps"][n - 1]["end_contacts"][2]) << "step " << n;
+  }
+  EXPECT_GT(irrational, 100u);
+  expect_step_angles(q, a);  // every later step turns by an interior angle (a rational direction)
+  // A quadrilateral with sides 2 sqrt 5, sqrt 29, sqrt 29, sqrt 26 (robust: invariant
+  // [sqrt(29)/4, 29 sqrt 5 - 45/4 sqrt 29] on e1, whose foot on e2 is the vertex (7, 6)).
+  json quad = ask(query(
+      R"({"op":"gait","polygon":[[1,3],[5,1],[7,6],[2,8]],"edges":[1,2,0],"P":["19/3","13/3"],"Q":["7","6"],"angle":{"z":["1","0"],"turns":-1000},"max_steps":100})"));
+  EXPECT_EQ(quad["stop"], "step_limit") << quad.dump().substr(0, 300);
+  EXPECT_EQ(quad["steps"].size(), 100u);
+}
+
 // Slip mode (the paper's non-robust algorithm): from a start that the robust
 // gait cannot use, the fingers are reassigned at every event - including
 // contacts about to slide off, some stopped just short of an irrational event -
