@@ -274,9 +274,10 @@ TEST(Adversarial, WorstGaitWithinTheBudget) {
 // step is inherent to an exact rational stop). The estimate grows like
 // steps^2.5 and is compared with the time on the worst admitted query.
 json slip_gait(int steps) {
-  return json::parse(R"({"op":"gait","polygon":[[0,0],[3,0],[1,2]],"edges":[0,1,2],"P":["1","0"],"Q":["2","1"],)"
-                     R"("angle":{"z":["0","1"],"turns":100},"mode":"slip"})")
-      .update({{"max_steps", steps}});
+  json q = json::parse(R"({"op":"gait","polygon":[[0,0],[3,0],[1,2]],"edges":[0,1,2],"P":["1","0"],"Q":["2","1"],)"
+                       R"("angle":{"z":["0","1"],"turns":100},"mode":"slip"})");
+  q["max_steps"] = steps;
+  return q;
 }
 
 TEST(Adversarial, WorstSlipGaitWithinTheBudget) {

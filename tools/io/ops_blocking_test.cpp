@@ -1142,7 +1142,7 @@ TEST(Gait, RobustOnIrrationalLengthsRunsInTheFieldOfTheLengths) {
   const json& s0 = a["steps"][0];
   EXPECT_EQ(s0["rotation"], query(R"({"z":["3","-7"],"turns":-1})"));
   EXPECT_EQ(s0["end_contacts"],
-            query(R"([["2 + 15/116*sqrt(58)","5 - 15/116*sqrt(58)"],["2 - 5/29*sqrt(58)","5 - 25/58*sqrt(58)"],["2 - 5/29*sqrt(58)","0"]])"));
+            query(R"x([["2 + 15/116*sqrt(58)","5 - 15/116*sqrt(58)"],["2 - 5/29*sqrt(58)","5 - 25/58*sqrt(58)"],["2 - 5/29*sqrt(58)","0"]])x"));
   std::size_t irrational = 0;
   for (std::size_t n = 0; n < a["steps"].size(); ++n) {
     const json& st = a["steps"][n];

@@ -562,7 +562,8 @@ std::vector<Claim> robust_claims() {
                "on rational polygons (rational or irrational edge lengths, the latter in the field of the lengths) the "
                "four-finger gait runs 100 steps from a start in W_inf, and from a start in W_m minus W_{m+1} blocks "
                "exactly m times and fails at the next step",
-               "robust", E::holds, gait_model_query, check_gait_agrees, {"survives 100 steps", "dies where predicted"}});
+               "robust", E::holds, gait_model_query, check_gait_agrees,
+               {"survives 100 steps", "dies where predicted", "rational lengths", "irrational lengths"}});
   c.back().headline = "the mechanics against the model";
   c.push_back({"A.finger_bound", "three_finger_revolves",
                "a three-finger rotation of a triangle by more than 2 pi (each finger keeps its edge) winds some finger "
