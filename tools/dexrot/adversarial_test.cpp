@@ -290,7 +290,8 @@ TEST(Adversarial, WorstSlipGaitWithinTheBudget) {
                           "slip gait, one-digit triangle, the most steps the default budget admits");
   ASSERT_EQ(code_of(a), "") << a.dump().substr(0, 300);
   ASSERT_EQ(a["steps"].size(), static_cast<std::size_t>(steps));
-  // Values grow by at most 20 characters per stopped-short step (before: about 29).
+  // Values grow by at most 16 characters per step (measured: about 15; the
+  // dyadic stop of before: about 29, 2320 characters here).
   std::size_t shorts = 0, longest = 0;
   for (const auto& st : a["steps"]) {
     shorts += st.contains("stopped_short");
@@ -298,7 +299,7 @@ TEST(Adversarial, WorstSlipGaitWithinTheBudget) {
       for (const auto& c : p) longest = std::max(longest, c.get<std::string>().size());
   }
   EXPECT_GE(shorts, static_cast<std::size_t>(steps) / 2);
-  EXPECT_LE(longest, 30 + 20 * shorts);
+  EXPECT_LE(longest, 30 + 16 * static_cast<std::size_t>(steps));
   expect_budget_refusal(slip_gait(steps + 1), "slip gait, one step more");
   json at_max = slip_gait(1024);
   at_max["budget"] = io::max_budget;
@@ -344,10 +345,14 @@ TEST(Budget, FieldIsReadAndChecked) {
   json cpp = q;
   cpp["backend"] = "cpp";
   EXPECT_EQ(io::work_estimate("decide", cpp), need);
-  // Every op's estimate of a small query is far below the default budget.
+  // Every op's estimate of a small query is far below the default budget (a
+  // gait without max_steps runs 64 steps, each counted at the cost of the
+  // field of the edge lengths: a twentieth).
   for (const char* op : {"motion", "track", "reach", "regions", "force_closure", "ops", "decide", "robust",
                          "containing_triangles", "gait"})
-    EXPECT_LT(io::work_estimate(op, json::parse(R"({"polygon":[[0,0],[4,0],[1,3]]})")), io::default_budget / 100) << op;
+    EXPECT_LT(io::work_estimate(op, json::parse(R"({"polygon":[[0,0],[4,0],[1,3]]})")),
+              io::default_budget / (std::string(op) == "gait" ? 20 : 100))
+        << op;
 }
 
 }  // namespace

@@ -1252,16 +1252,18 @@ TEST(Gait, StopsAndSaysWhy) {
   EXPECT_NE(a["reason"].get<std::string>().find("step limit"), std::string::npos) << a["reason"];
   EXPECT_EQ(a["stop"], "step_limit");
   expect_valid_gait(q, a);
-  // irrational blocked pose (|PQ|^2 = 97/16 is not a square): one step, no end_contacts
+  // an irrational blocked pose (|PQ|^2 = 85/16 is not a square) no longer
+  // stops the gait: step 0 ends in the field Q(sqrt 85) (E1 - E0 vertical of
+  // length sqrt(85)/4, E1 on 3x + 4y = 12, E2 its foot on the y axis), and
+  // step 1 stops because Q leaves its edge
   q = query(R"({"op":"gait","polygon":[[0,0],[4,0],[0,3]],"edges":[0,1,2],"P":["3/2",0],"Q":[1,"9/4"],"angle":{"t":"1"}})");
   a = ask(q);
   ASSERT_EQ(code_of(a), "") << a.dump();
   EXPECT_EQ(a["reached"], false);
-  ASSERT_EQ(a["steps"].size(), 1u);
-  EXPECT_FALSE(a["steps"][0].contains("end_contacts"));
-  EXPECT_NE(a["reason"].get<std::string>().find("irrational"), std::string::npos) << a["reason"];
-  EXPECT_EQ(a["stop"], "irrational");
-  expect_valid_gait(q, a);
+  ASSERT_EQ(a["steps"].size(), 2u);
+  EXPECT_EQ(a["steps"][0]["end_contacts"],
+            query(R"x([["4 - 1/3*sqrt(85)","0"],["4 - 1/3*sqrt(85)","1/4*sqrt(85)"],["0","1/4*sqrt(85)"]])x"));
+  EXPECT_EQ(a["stop"], "leaves") << a["reason"];
   // G reaches the first fixed finger as R leaves: a tie that includes blocked_i
   // (the typed stop code says so; the words name both events)
   q = query(R"({"op":"gait","polygon":[[0,0],[4,0],[0,3]],"edges":[0,1,2],"P":[1,0],"Q":[1,"9/4"],"angle":{"t":"1"}})");
