@@ -74,6 +74,14 @@ GaitRequest<FT> gait_request(const json& query) {
     else if (query["mode"] == "slip") mode = GaitMode::slip;
     else if (query["mode"] != "robust") throw_parse("mode", "expected \"robust\", \"exact\" or \"slip\"");
   }
+  // The slip policy (gait.hpp): a fraction of the possible slip per step, slip mode only.
+  FT slip_fraction(1);
+  if (query.contains("slip_fraction")) {
+    if (mode != GaitMode::slip) throw_parse("slip_fraction", "only with \"mode\": \"slip\"");
+    slip_fraction = rational_field<FT>(query, "slip_fraction");
+    if (sign_of(slip_fraction) != Sign::positive || sign_of(FT(slip_fraction - 1)) == Sign::positive)
+      throw_parse("slip_fraction", "expected a rational in (0, 1]");
+  }
   std::size_t max_steps = 64;
   if (query.contains("max_steps")) {
     const json& m = query["max_steps"];
@@ -85,7 +93,7 @@ GaitRequest<FT> gait_request(const json& query) {
     max_steps = static_cast<std::size_t>(m.get<long long>());
   }
   return {std::move(poly), edges, point_field<FT>(query, "P"), point_field<FT>(query, "Q"), angle_in<FT>(query), mode,
-          max_steps};
+          max_steps, slip_fraction};
 }
 
 template GaitRequest<Rational> gait_request<Rational>(const json&);
@@ -116,7 +124,7 @@ template <class FT>
 json gait_op(const json& query) {
   // The fixed fingers are validated by the core (Grip): on their edges, edges not parallel.
   GaitRequest<FT> q = gait_request<FT>(query);
-  return to_json(run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps), q.mode);
+  return to_json(run_gait(q.poly, q.edges, q.P, q.Q, q.angle, q.mode, q.max_steps, q.slip_fraction), q.mode);
 }
 
 }  // namespace

@@ -38,6 +38,15 @@
 // by zero and the fingers are reassigned; three such steps in a row (every
 // role tried from the same configuration) stop the gait as stuck. The last
 // step stops exactly at the requested total, as in mode `exact`.
+//
+// The slip policy (slip mode only): the planner chooses how much of the
+// possible slip each step uses. `slip_fraction` lambda in (0, 1]: lambda = 1
+// is the policy above (every step to its first event); lambda < 1 stops every
+// step at the half-angle tangent lambda t_e, where t_e is the event's
+// half-angle tangent (or the rational just short of it when it is irrational;
+// lambda / (1 - lambda) when the event is at a half turn). Such a step ends
+// strictly before its event: the contacts are inside their edges and the
+// fingers are reassigned there (MODEL.md section 13).
 #pragma once
 
 #include "dexrot/bracket.hpp"
@@ -147,6 +156,21 @@ std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
   return Rotation<FT>{FT(z.x / *m), FT(z.y / *m)};
 }
 
+/// The slip policy lambda < 1 (run_gait): the half-angle tangent lambda t_e
+/// at which a step stops, t_e its event's (the rational just short of it when
+/// irrational: `short_of` is set; lambda / (1 - lambda) for an event at a half
+/// turn, signed by the sense).
+template <class FT>
+FT fraction_of_slip(const ExtendedSurd<FT>& t_event, const FT& lambda, bool ccw, bool& short_of) {
+  if (t_event.is_infinite()) {
+    FT t = lambda / (FT(1) - lambda);
+    return ccw ? t : FT(-t);
+  }
+  if (auto tr = t_event.value.rational()) return FT(lambda * *tr);
+  short_of = true;
+  return FT(lambda * rational_short_of(t_event.value, 32));
+}
+
 }  // namespace detail
 
 /// Runs the gait. `edges` = (a, b, c), P on closed e_a and Q on closed e_b are
@@ -164,9 +188,13 @@ std::optional<Rotation<FT>> rational_rotation(const Vec2<FT>& z) {
 /// with max_steps <= p - 2 never wraps, so it may be an open path).
 template <class FT>
 GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::size_t>& sequence, Point2<FT> P,
-                        Point2<FT> Q, const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
+                        Point2<FT> Q, const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps,
+                        const FT& slip_fraction = FT(1)) {
   const std::size_t p = sequence.size();
   if (p < 3) throw PreconditionError(Violation::bad_index, "the gait needs at least three edges");
+  if (sign_of(slip_fraction) != Sign::positive || sign_of(FT(slip_fraction - 1)) == Sign::positive)
+    throw PreconditionError(Violation::degenerate, "the slip fraction must be in (0, 1]");
+  const bool full_slip = sign_of(FT(slip_fraction - 1)) == Sign::zero;  // slip mode: every step to its event
   for (std::size_t e : sequence) poly.check_index(static_cast<long long>(e), "edges[]");
   // The windows the steps use: all cyclic ones once the gait can wrap, else the first max_steps.
   const std::size_t windows = max_steps + 2 > p ? p : max_steps;
@@ -264,6 +292,8 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
           ev.at_start || (near_end && ev.kind == EventKind::leaves && ev.contact == near_end->first && ev.end == near_end->second);
       if (leaves_at_once) {
         R_end = Rotation<FT>{};
+      } else if (!full_slip) {
+        R_end = rotation_from_half_tangent(detail::fraction_of_slip(ev.t, slip_fraction, ccw, step.stopped_short));
       } else if (ev.t.is_infinite()) {
         R_end = Rotation<FT>{FT(-1), FT(0)};
       } else if (auto tr = ev.t.value.rational()) {
@@ -293,7 +323,7 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
       }
       if (compare(turned, goal) != Comparison::smaller) break;
       // The contact left near an end moves with its finger: P is released, Q becomes P, R becomes Q.
-      if (step.stopped_short && ev.kind == EventKind::leaves) near_end = std::make_pair(ev.contact, ev.end);
+      if (full_slip && step.stopped_short && ev.kind == EventKind::leaves) near_end = std::make_pair(ev.contact, ev.end);
       if (near_end) {
         if (near_end->first == Contact::P) near_end.reset();
         else near_end->first = near_end->first == Contact::Q ? Contact::P : Contact::Q;
@@ -344,9 +374,10 @@ GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, const std::vector<std::si
 /// The triangle schedule: the cyclic sequence (a, b, c).
 template <class FT>
 GaitResult<FT> run_gait(const ConvexPolygon<FT>& poly, std::array<std::size_t, 3> edges, Point2<FT> P, Point2<FT> Q,
-                        const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps) {
+                        const AngleValue<FT>& request, GaitMode mode, std::size_t max_steps,
+                        const FT& slip_fraction = FT(1)) {
   return run_gait(poly, std::vector<std::size_t>(edges.begin(), edges.end()), std::move(P), std::move(Q), request, mode,
-                  max_steps);
+                  max_steps, slip_fraction);
 }
 
 }  // namespace dexrot

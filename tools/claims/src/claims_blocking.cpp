@@ -281,6 +281,69 @@ Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
   return o;
 }
 
+// ------ L3.blocked_mechanics, the contacts maintained (Lemma 1's assumption)
+//
+// Lemma 1 moves the body with the fixed fingers' contacts maintained (two-
+// sided). Read so, "blocked" is the kinematic fact that, with the three
+// fingers held where they are at the blocked configuration, no motion keeps
+// every contact. The motions keeping P (on e_i) and V (on e_j) are Lemma 1's,
+// whose pose is affine in (cos theta, sin theta) (the translation solves a
+// linear system in the rotated normals), so the pusher W's offset from the
+// moved line e_k is f = alpha (cos theta - 1) + beta sin theta (f(0) = 0).
+// beta = 0 at the block: the instantaneous centre is G = V and VW is normal
+// to e_k, so W's body point moves along e_k. Hence the three contacts are kept
+// only at the block itself iff alpha != 0 (f = -2 alpha at a half turn). The
+// sign of alpha says more: pushing W further inward by delta needs
+// f = delta > 0 for some theta, possible iff alpha < 0; with alpha > 0 the
+// push cannot move the body (blocked for a one-sided pusher too), which the
+// check compares with the static reading (compressive reactions).
+
+/// The pusher's offset from e_k at the pose of rotation R of the grip (P, V).
+Q pusher_offset(const Grip<Q>& g, std::size_t k, const Pt& W, const Rotation<Q>& R) {
+  const Pose<Q> pose = g.pose_for(R);
+  const ConvexPolygon<Q>& poly = g.polygon();
+  return dot(pose.direction_to_plane(poly.outward_normal(k)), W - pose.to_plane(poly.vertex(k)));
+}
+
+Outcome check_no_motion(const json& q) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  long long i = io::index_field(q, "i"), j = io::index_field(q, "j"), k = io::index_field(q, "k");
+  auto r = blocking_regions(poly, i, j, k);
+  if (!r) return not_met("no candidate blocking regions for (i, j, k)");
+  if (poly.edges_parallel(std::size_t(i), std::size_t(j))) return not_met("e_i parallel to e_j");
+  Q lambda = io::rational_field<Q>(q, "lambda");
+  Pt V = region_point(poly, *r, lambda);
+  Pt P = foot(V, poly.edge_line(std::size_t(i))), W = foot(V, poly.edge_line(std::size_t(k)));
+  if (P == V) return not_met("P and V coincide at the corner: no grip");
+  Grip<Q> g(poly, i, j, P, V);
+  const std::size_t kk = std::size_t(k);
+  if (sign_of(pusher_offset(g, kk, W, Rotation<Q>{})) != Sign::zero)
+    throw std::logic_error("no_motion: the pusher is off e_k at the block");
+  const Q f_half = pusher_offset(g, kk, W, Rotation<Q>{Q(-1), Q(0)}), f_quarter = pusher_offset(g, kk, W, Rotation<Q>{Q(0), Q(1)});
+  const Q alpha = -f_half / 2, beta = f_quarter + alpha;  // f(quarter turn) = -alpha + beta
+  if (sign_of(beta) != Sign::zero) throw std::logic_error("no_motion: the pusher's offset has a first-order term at the block");
+  for (const Q& t : {Q(1, 3), Q(-2, 7)}) {  // the derivation, on exact samples of the motion
+    const Rotation<Q> R = rotation_from_half_tangent(t);
+    if (pusher_offset(g, kk, W, R) != alpha * (R.c - 1)) throw std::logic_error("no_motion: f is not alpha (cos - 1)");
+  }
+  // The static reading's reactions, for the comparison (check_blocked_mechanics).
+  Vec2<Q> a = -poly.outward_normal(std::size_t(i)), b = -poly.outward_normal(std::size_t(j)),
+          c = -poly.outward_normal(kk);
+  Q D = cross(a, b);
+  const bool compressive = sign_of(cross(Vec2<Q>(-c), b) / D) != Sign::negative && sign_of(cross(a, Vec2<Q>(-c)) / D) != Sign::negative;
+  const Sign sa = sign_of(alpha);
+  Outcome o = met(sa != Sign::zero, {{"V", to_json(V)}, {"alpha", to_json(alpha)}, {"compressive", compressive},
+                                     {"oracle", {{"exists", true}, {"r2_params", {to_json(r->r2.lo), to_json(r->r2.hi)}}}}});
+  o.tags.push_back(sa == Sign::positive ? "pushing further cannot move the body" : "pushing further turns the body");
+  o.tags.push_back((sa == Sign::positive) == compressive ? "agrees with the static reading" : "differs from the static reading");
+  o.tags.push_back(poly.size() == 3 ? "triangle" : "polygon");
+  std::vector<std::string> deg = polygon_degeneracies(poly);
+  if (V == W) deg.push_back("two fingers coincide");
+  if (lambda == 0 || lambda == 1) deg.push_back("start at an end of r2");
+  mark_degeneracies(o, deg);
+  return o;
+}
+
 // ---------------- L3.blocked_mechanics, kinematic: does the push still move the body?
 //
 // The tracking motion is Lemma 1's one-parameter motion with the pusher kept at
@@ -651,7 +714,29 @@ Outcome check_l5(const json& q, bool any_pusher_start) {
   std::string why;
   auto cs = chain_start(q, &why);
   if (!cs && any_pusher_start && why.find("not on the closed edge e_k") != std::string::npos) {
-    Outcome o = met(false, {{"pusher_start", "the foot of G on e_l is off e_l"}, {"oracle", {{"error_code", "not_on_edge"}}}});
+    // The foot of G is off e_l, so the pusher cannot start in equilibrium. The
+    // torque about G of a push on e_l is affine along e_l and vanishes only at
+    // the foot: it has one sign on the whole edge (its ends decide). A failure
+    // only when no push on e_l turns the body the needed way (towards W);
+    // otherwise the push does turn it, out of equilibrium, which Lemma 2's
+    // tracking does not model: reported apart.
+    Grip<Q> g = io::grip_from_query<Q>(q);
+    const std::size_t l = k_of(q, g);
+    const auto need = sense_towards(g, EventKind::blocked_j);
+    if (!need) return not_met("no sense of motion brings G to the finger on e_k");
+    const ConvexPolygon<Q>& poly = g.polygon();
+    const Sign want = sense_sign(*need);
+    const Sign s0 = sign_of(pusher_torque(g, l, poly.vertex(l), Pose<Q>::identity())),
+               s1 = sign_of(pusher_torque(g, l, poly.vertex(l + 1), Pose<Q>::identity()));
+    if (s0 == want || s1 == want) {
+      Outcome o = not_met("the foot of G is off e_l, but a push on e_l turns the body the needed way (out of "
+                          "equilibrium: reported apart)");
+      o.tags.push_back("skipped: pusher off e_l, a push on e_l turns the body the needed way");
+      return o;
+    }
+    Outcome o = met(false, {{"pusher_start", "the foot of G on e_l is off e_l, and no push on e_l turns the body towards W"},
+                            {"torque_signs_at_ends", {to_int(s0), to_int(s1)}},
+                            {"oracle", {{"error_code", "not_on_edge"}}}});
     o.tags.push_back("pusher starts off its edge");
     mark_degeneracies(o, l5_degeneracies(q));
     return o;
@@ -770,7 +855,15 @@ std::vector<Claim> blocking_claims() {
                "regions", E::to_find_out, blocked_query, [](const json& q) { return check_blocked_mechanics(q); },
                {"compressive"}});
   c.back().found = Found::fails;
-  c.back().headline = "frictionless fingers only push (SPEC 1: a finger pushes along the inward normal)";
+  c.back().assesses_degeneracy = true;
+  c.push_back({"L3.blocked_mechanics", "no_motion_keeps_contacts",
+               "'blocked, i.e. f_3 can no longer cause motion by pushing', with the contacts maintained as Lemma 1 "
+               "assumes (two-sided): at every blocked configuration, with the three fingers held, no motion of the "
+               "body keeps every contact",
+               "regions", E::to_find_out, blocked_query, check_no_motion, {"triangle", "polygon"}});
+  c.back().headline =
+      "Lemma 1's own assumption, contacts maintained: blocked = no motion keeps the three contacts (the static "
+      "push-only reading fails only on triples bounding no containing triangle, never on a triangle)";
   c.back().assesses_degeneracy = true;
   c.push_back({"L3.blocked_mechanics", "iff_containing_triangle",
                "corrected: a blocked configuration of (i, j, k) resists the push with compressive forces iff the lines "

@@ -20,9 +20,11 @@ using io::to_json;
 
 namespace {
 
-enum class GaitReading { robust_acute, robust_any, exact_acute, failure_explained, slip_acute, slip_any };
+enum class GaitReading { robust_acute, robust_any, exact_acute, failure_explained, slip_acute, slip_any, slip_planned };
 
-bool is_slip(GaitReading r) { return r == GaitReading::slip_acute || r == GaitReading::slip_any; }
+bool is_slip(GaitReading r) {
+  return r == GaitReading::slip_acute || r == GaitReading::slip_any || r == GaitReading::slip_planned;
+}
 
 bool acute_triangle(const ConvexPolygon<Q>& p) {
   if (p.size() != 3) return false;
@@ -32,23 +34,53 @@ bool acute_triangle(const ConvexPolygon<Q>& p) {
 }
 
 
+/// A slip start aimed at a tie (generators aim at the degenerate cases, as
+/// the fuzzer does): with Q at the vertex X shared by e_b and e_c and P the
+/// foot of X on e_a, the grip centre is X itself, so the block (G at Q) ties
+/// with Q and the pusher's contact reaching the end X of their edges. The
+/// start is that configuration moved back along its own two-finger motion by
+/// the rotation of half-angle tangent t0; the sense that moves it forward
+/// again. std::nullopt when the construction leaves the edges.
+struct TieStart {
+  Pt P, Q;
+  Sense sense;
+};
+std::optional<TieStart> tie_start(const ConvexPolygon<Q>& poly, const std::array<std::size_t, 3>& edges, const Q& t0) {
+  const auto [a, b, c] = edges;
+  const Pt X = poly.vertex(b) == poly.vertex(c + 1) ? poly.vertex(b) : poly.vertex(c);  // the end shared by e_b, e_c
+  const Pt P0 = foot(X, poly.edge_line(a));
+  if (!poly.on_edge(a, P0) || P0 == X || poly.edges_parallel(a, b)) return std::nullopt;
+  const Pose<Q> back = Grip<Q>(poly, (long long)a, (long long)b, P0, X).pose_at(t0);
+  TieStart s{back.to_body(P0), back.to_body(X), sign_of(t0) == Sign::positive ? Sense::cw : Sense::ccw};
+  if (!poly.on_edge(a, s.P) || !poly.on_edge(b, s.Q) || s.P == s.Q) return std::nullopt;
+  return s;
+}
+
 /// A Pythagorean triangle (rational rotations, so every blocked configuration
 /// is rational), a start blocked with G at P (Q = foot of P on e_b), and a
-/// request of up to two turns in the sense that brings G to Q.
+/// request of up to two turns in the sense that brings G to Q. The slip
+/// readings start from any grip of the fixed fingers, one in four aimed at a
+/// tie (tie_start).
 json gait_query(Source& src, GaitReading reading) {
   std::vector<Pt> tri = gen_pythagorean_polygon(src, 3);
   ConvexPolygon<Q> poly(tri);
   static const std::array<std::array<std::size_t, 3>, 6> orders = {
       {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
   auto edges = orders[src.pick(6)];
-  Pt P = poly.edge_point(edges[0], gen_open_unit_parameter(src));
+  std::optional<TieStart> tie;
+  if (is_slip(reading) && src.pick(4) == 3) tie = tie_start(poly, edges, gen_nonzero_half_tangent(src, 1, 8));
+  Pt P = tie ? tie->P : poly.edge_point(edges[0], gen_open_unit_parameter(src));
   // The robust readings start blocked with G at P; the non-robust algorithm
   // (slip) starts from any grip of its fixed fingers.
-  Pt Qp = is_slip(reading) ? poly.edge_point(edges[1], gen_open_unit_parameter(src)) : foot(P, poly.edge_line(edges[1]));
+  Pt Qp = tie               ? tie->Q
+          : is_slip(reading) ? poly.edge_point(edges[1], gen_open_unit_parameter(src))
+                             : foot(P, poly.edge_line(edges[1]));
   AngleValue<Q> request = AngleValue<Q>::from_half_tangent(Q(1 + src.range(0, 7), 1 + src.range(0, 3)));
   request.turns += src.range(0, 1);
   Sense sense = Sense::ccw;
-  if (is_slip(reading)) {
+  if (tie) {
+    sense = tie->sense;
+  } else if (is_slip(reading)) {
     if (src.pick(2)) sense = Sense::cw;
   } else if (poly.on_edge(edges[1], Qp) && P != Qp) {
     if (auto s = sense_towards(Grip<Q>(poly, (long long)edges[0], (long long)edges[1], P, Qp), EventKind::blocked_j))
@@ -72,17 +104,51 @@ Pt answer_point(const json& v) {
 
 AngleValue<Q> angle_from(const json& a) { return {answer_point(a.at("z")), a.at("turns").get<std::int64_t>()}; }
 
-/// The last moving step of a gait answer turned by less than 2 atan(2^-20):
-/// the steps vanish (the stall of a slip gait that left a contact just short
-/// of its edge end: MODEL.md section 13).
-bool steps_vanish(const json& steps) {
-  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-    AngleValue<Q> r = angle_from(it->at("rotation"));
-    if (r == AngleValue<Q>::zero()) continue;
-    AngleValue<Q> mag = compare(r, AngleValue<Q>::zero()) == Comparison::smaller ? -r : r;
-    return compare(mag, AngleValue<Q>::from_half_tangent(Q(1, 1 << 20))) == Comparison::smaller;
+/// A stall (MODEL.md section 13): a run at its step limit, below the
+/// request, whose last `stall_steps` steps each turned by less than
+/// 2 atan 2^-20 (the stated size): its steps vanish and the total converges
+/// short of the request (a contact left just short of its edge end). A
+/// failure of the algorithm, counted and witnessed.
+constexpr std::size_t stall_steps = 4;
+const char* const stall_size = "2 atan 2^-20";
+
+bool stalls(const json& steps) {
+  if (steps.size() < stall_steps) return false;
+  const AngleValue<Q> zero = AngleValue<Q>::zero(), small = AngleValue<Q>::from_half_tangent(Q(1, 1 << 20));
+  for (std::size_t n = steps.size() - stall_steps; n < steps.size(); ++n) {
+    AngleValue<Q> r = angle_from(steps[n].at("rotation"));
+    AngleValue<Q> mag = compare(r, zero) == Comparison::smaller ? -r : r;
+    if (compare(mag, small) != Comparison::smaller) return false;
   }
-  return false;
+  return true;
+}
+
+/// One slip run of the oracle: decided (reached, or stopped by a definite
+/// failure), a stall (a failure), or undecided (still turning at its limit).
+enum class SlipRun { decided, stalls, undecided };
+struct SlipAnswer {
+  json answer;
+  SlipRun run = SlipRun::decided;
+};
+
+json gait_answer(const json& q) {
+  json answer = io::answer(q);
+  if (answer.contains("error"))
+    throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
+  return answer;
+}
+
+SlipAnswer run_slip(const json& q) {
+  SlipAnswer r{gait_answer(q)};
+  if (!r.answer.at("reached").get<bool>() && r.answer.at("stop") == stop_name(GaitStop::step_limit))
+    r.run = stalls(r.answer.at("steps")) ? SlipRun::stalls : SlipRun::undecided;
+  return r;
+}
+
+/// The planner's family of slip policies (gait.hpp's slip_fraction), tried in this order.
+const std::array<Q, 4>& slip_policies() {
+  static const std::array<Q, 4> l = {Q(1), Q(9, 10), Q(3, 4), Q(1, 2)};
+  return l;
 }
 
 /// The independent checks of one step of the oracle's answer; "" when all hold.
@@ -135,50 +201,13 @@ Outcome check_failure_explained(const json& q, const ConvexPolygon<Q>& poly) {
   return o;
 }
 
-Outcome check_gait(const json& q, GaitReading reading) {
-  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
-  if (reading != GaitReading::robust_any && reading != GaitReading::slip_any && !acute_triangle(poly))
-    return not_met("not an acute triangle");
-  if (reading == GaitReading::failure_explained) return check_failure_explained(q, poly);
-  if (poly.size() != 3) return not_met("the four-finger algorithm of section 2.2 is for triangles");
+/// Judges one answer of the gait to the query `q` (its independent step
+/// checks, the hand-overs, the total against the request) with its sub-case
+/// tags and degeneracies. `stall`: the run stalled (a failure).
+Outcome judge_gait(const json& q, const ConvexPolygon<Q>& poly, const json& answer, GaitReading reading, bool stall) {
   Pt P = io::point_field<Q>(q, "P"), Qp = io::point_field<Q>(q, "Q");
-  const json& e = io::require_field(q, "edges");
-  std::size_t a = e.at(0), b = e.at(1), c = e.at(2);
-  if (!poly.on_edge(a, P) || !poly.on_edge(b, Qp) || P == Qp || poly.edges_parallel(a, b))
-    return not_met("the start is not a grip");
-  Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
   AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
   Sense want = compare(request, AngleValue<Q>::zero()) == Comparison::smaller ? Sense::cw : Sense::ccw;
-  json answer;
-  if (is_slip(reading)) {
-    // Step 2 of the algorithm: the pusher starts in equilibrium, at the foot of G on its edge.
-    if (!poly.on_edge(c, foot(g.grip_centre(Pose<Q>::identity()), poly.edge_line(c))))
-      return not_met("the foot of G is off the pusher's edge: no equilibrium start");
-    // Stated hypotheses: the run does not stall, and it ends within its step
-    // limit (reached, or stopped by a definite failure). A probe of 16 steps
-    // whose steps vanish is a stall; a run still turning at the query's limit
-    // is undecided; both are counted, not decided. A probe that ends before
-    // its limit is already the whole run (the limit only cuts it off).
-    json probe = q;
-    probe["max_steps"] = 16;
-    answer = io::answer(probe);
-    auto at_limit = [](const json& a) {
-      return !a.contains("error") && !a.at("reached").get<bool>() &&
-             a.at("stop") == stop_name(GaitStop::step_limit);
-    };
-    if (at_limit(answer)) {
-      if (steps_vanish(answer.at("steps")))
-        return not_met("the slip gait stalls: its steps vanish within 16 steps (a contact left just short of its edge end)");
-      answer = io::answer(q);
-      if (at_limit(answer)) return not_met("undecided: the slip gait still turns at its step limit");
-    }
-  } else {
-    if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
-    if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
-    answer = io::answer(q);
-  }
-  if (answer.contains("error"))
-    throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
   std::string problem;
   const json& steps = answer.at("steps");
   for (std::size_t n = 0; n < steps.size() && problem.empty(); ++n) {
@@ -195,11 +224,12 @@ Outcome check_gait(const json& q, GaitReading reading) {
   Comparison cmp = compare(total, request);
   bool enough = want == Sense::ccw ? cmp != Comparison::smaller : cmp != Comparison::larger;
   if (reading == GaitReading::exact_acute || is_slip(reading)) enough = cmp == Comparison::equal;
-  bool holds = problem.empty() && reached && enough;
+  bool holds = problem.empty() && reached && enough && !stall;
   json witness = {{"steps", steps.size()},
                   {"problem", problem},
                   {"oracle", {{"reached", reached}, {"total", answer.at("total")}}}};
   if (!reached) witness["oracle"]["reason"] = answer.at("reason");
+  if (stall) witness["stall"] = {{"last_steps", stall_steps}, {"each_below", stall_size}};
   Outcome o = met(holds, witness);
   o.tags.push_back(steps.size() > 3 ? "more than 3 steps" : "at most 3 steps");
   if (is_slip(reading)) {
@@ -219,7 +249,8 @@ Outcome check_gait(const json& q, GaitReading reading) {
     o.witness["reassigned"] = {{"at_leave", leaves}, {"at_block", blocked}, {"stopped_short", short_}, {"without_motion", zero}};
     if (!reached) {
       const std::string why = answer.at("reason");
-      o.tags.push_back(why.find("stuck") != std::string::npos        ? "stops: stuck"
+      o.tags.push_back(stall                                           ? "stops: stalls"
+                       : why.find("stuck") != std::string::npos        ? "stops: stuck"
                        : why.find("off its edge") != std::string::npos ? "stops: pusher start off its edge"
                        : why.find("meet") != std::string::npos        ? "stops: fixed fingers meet"
                                                                       : "stops: other");
@@ -231,6 +262,81 @@ Outcome check_gait(const json& q, GaitReading reading) {
     if (st.at("event") == "tie") deg.push_back("events tie");
   mark_degeneracies(o, deg);
   return o;
+}
+
+/// non_robust_planned: the planner chooses the slip. Some policy of the
+/// family (slip_policies: lambda = 1, 9/10, 3/4, 1/2 of the possible slip per
+/// step) reaches the request exactly. Fails when every policy fails (stuck,
+/// stalled, fingers meeting, ...); undecided when none reaches and some run
+/// still turns at its limit. The witness is the lambda = 1 run (the query
+/// itself) with every policy's result; a tie in any run is a degeneracy.
+Outcome check_planned(const json& q, const ConvexPolygon<Q>& poly) {
+  json tried = json::array();
+  std::optional<Outcome> first;
+  std::vector<std::string> deg;
+  bool undecided = false;
+  for (const Q& lambda : slip_policies()) {
+    json ql = q;
+    if (lambda != 1) ql["slip_fraction"] = to_json(lambda);
+    SlipAnswer run = run_slip(ql);
+    if (run.run == SlipRun::undecided) {
+      undecided = true;
+      tried.push_back({{"lambda", to_json(lambda)}, {"result", "undecided"}});
+      continue;
+    }
+    Outcome o = judge_gait(ql, poly, run.answer, GaitReading::slip_planned, run.run == SlipRun::stalls);
+    if (o.holds) {
+      o.witness["policy"] = to_json(lambda);
+      o.witness["tried"] = tried;
+      o.tags.push_back(lambda == 1 ? "reached by the first-event policy" : "reached only by a smaller slip");
+      return o;
+    }
+    std::string result = o.witness.at("problem").get<std::string>();
+    if (result.empty()) result = run.run == SlipRun::stalls ? "stalls" : run.answer.value("stop", "total not the request");
+    tried.push_back({{"lambda", to_json(lambda)}, {"result", result}});
+    deg.insert(deg.end(), o.degeneracies.begin(), o.degeneracies.end());
+    if (!first) first = o;
+  }
+  if (undecided || !first)
+    return not_met("undecided: no policy of the family reaches the request and some run still turns at its step limit");
+  Outcome o = *first;
+  o.witness["tried"] = tried;
+  o.tags.push_back("every policy fails");
+  std::erase_if(o.tags, [](const std::string& t) { return t == "degenerate" || t == "non-degenerate"; });
+  mark_degeneracies(o, deg);  // every run's
+  return o;
+}
+
+Outcome check_gait(const json& q, GaitReading reading) {
+  ConvexPolygon<Q> poly = io::polygon_field<Q>(q);
+  if ((reading == GaitReading::robust_acute || reading == GaitReading::exact_acute || reading == GaitReading::slip_acute ||
+       reading == GaitReading::failure_explained) &&
+      !acute_triangle(poly))
+    return not_met("not an acute triangle");
+  if (reading == GaitReading::failure_explained) return check_failure_explained(q, poly);
+  if (poly.size() != 3) return not_met("the four-finger algorithm of section 2.2 is for triangles");
+  Pt P = io::point_field<Q>(q, "P"), Qp = io::point_field<Q>(q, "Q");
+  const json& e = io::require_field(q, "edges");
+  std::size_t a = e.at(0), b = e.at(1), c = e.at(2);
+  if (!poly.on_edge(a, P) || !poly.on_edge(b, Qp) || P == Qp || poly.edges_parallel(a, b))
+    return not_met("the start is not a grip");
+  Grip<Q> g(poly, (long long)a, (long long)b, P, Qp);
+  AngleValue<Q> request = angle_from(io::require_field(q, "angle"));
+  Sense want = compare(request, AngleValue<Q>::zero()) == Comparison::smaller ? Sense::cw : Sense::ccw;
+  if (!is_slip(reading)) {
+    if (Qp != foot(P, poly.edge_line(b))) return not_met("the start is not blocked with G at P");
+    if (sense_towards(g, EventKind::blocked_j) != want) return not_met("the request's sense does not bring G to Q");
+    return judge_gait(q, poly, gait_answer(q), reading, false);
+  }
+  // Step 2 of the algorithm: the pusher starts in equilibrium, at the foot of G on its edge.
+  if (!poly.on_edge(c, foot(g.grip_centre(Pose<Q>::identity()), poly.edge_line(c))))
+    return not_met("the foot of G is off the pusher's edge: no equilibrium start");
+  if (reading == GaitReading::slip_planned) return check_planned(q, poly);
+  // The stated hypothesis: the run ends within its step limit, or stalls (a
+  // failure); a run still turning at its limit without stalling is undecided.
+  SlipAnswer run = run_slip(q);
+  if (run.run == SlipRun::undecided) return not_met("undecided: the slip gait still turns at its step limit");
+  return judge_gait(q, poly, run.answer, reading, run.run == SlipRun::stalls);
 }
 
 // ----------------------------------------- S2.3.polygon_gait (section 2.3)

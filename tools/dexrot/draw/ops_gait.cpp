@@ -25,7 +25,7 @@ Picture draw_gait(const json& q, const json& answer) {
   const GaitMode mode = req.mode;
   const AngleValue<Q>& request = req.angle;
   V P = req.P, Qp = req.Q;
-  GaitResult<Q> r = run_gait(poly, edges, P, Qp, request, mode, req.max_steps);
+  GaitResult<Q> r = run_gait(poly, edges, P, Qp, request, mode, req.max_steps, req.slip_fraction);
   // The same request the oracle ran: make sure this run is the oracle's run.
   if (!answer.contains("steps") || answer["steps"].size() != r.steps.size() || answer.value("reached", !r.reached) != r.reached)
     throw std::logic_error("dexrot draw: the gait drawn differs from the oracle's answer " + answer.dump().substr(0, 200));

@@ -65,6 +65,7 @@ struct GaitRequest {
   AngleValue<FT> angle;
   GaitMode mode;
   std::size_t max_steps;
+  FT slip_fraction = FT(1);  ///< slip mode: the fraction of the possible slip per step (gait.hpp)
 };
 template <class FT>
 GaitRequest<FT> gait_request(const nlohmann::json& query);
