@@ -106,15 +106,17 @@ AngleValue<Q> angle_from(const json& a) { return {answer_point(a.at("z")), a.at(
 
 /// A stall (MODEL.md section 13): a run at its step limit, below the
 /// request, whose last `stall_steps` steps each turned by less than
-/// 2 atan 2^-20 (the stated size): its steps vanish and the total converges
-/// short of the request (a contact left just short of its edge end). A
-/// failure of the algorithm, counted and witnessed.
-constexpr std::size_t stall_steps = 4;
-const char* const stall_size = "2 atan 2^-20";
+/// 2 atan 2^-10 (the stated size, about 0.002 rad): its steps vanish and the
+/// total converges short of the request (a contact left just short of its
+/// edge end; the steps shrink geometrically, e.g. by about 0.43 every three
+/// steps). A run at that pace could not reach a request within its limit
+/// anyway. A failure of the algorithm, counted and witnessed.
+constexpr std::size_t stall_steps = 6;
+const char* const stall_size = "2 atan 2^-10";
 
 bool stalls(const json& steps) {
   if (steps.size() < stall_steps) return false;
-  const AngleValue<Q> zero = AngleValue<Q>::zero(), small = AngleValue<Q>::from_half_tangent(Q(1, 1 << 20));
+  const AngleValue<Q> zero = AngleValue<Q>::zero(), small = AngleValue<Q>::from_half_tangent(Q(1, 1 << 10));
   for (std::size_t n = steps.size() - stall_steps; n < steps.size(); ++n) {
     AngleValue<Q> r = angle_from(steps[n].at("rotation"));
     AngleValue<Q> mag = compare(r, zero) == Comparison::smaller ? -r : r;
@@ -399,20 +401,16 @@ Outcome check_polygon_gait(const json& q) {
   const json& e = q.at("edges");
   Pt P = io::point_field<Q>(q, "P"), W = io::point_field<Q>(q, "Q");
   const bool on = poly.on_edge(e[0].get<std::size_t>(), P) && poly.on_edge(e[1].get<std::size_t>(), W);
-  Outcome o;
-  if (!on) {  // the triangle's safe start is not on the polygon's (shorter) edges
-    o = met(false, {{"problem", "the triangle's safe start lies off the polygon's edges"},
-                    {"oracle", {{"error_code", "not_on_edge"}}}});
-    o.tags.push_back("start off the polygon");
-  } else {
-    json answer = io::answer(q);
-    if (answer.contains("error"))
-      throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
-    const std::string reason = answer.value("reason", "");
-    const bool at_limit = answer.value("stop", "") == stop_name(GaitStop::step_limit);
-    o = met(at_limit, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});
-    o.tags.push_back(at_limit ? "100 steps" : "dies");
-  }
+  // A start off the polygon's (shorter) edges is no grip of the polygon: the
+  // hypothesis is not met (section 2.3 runs the algorithm on the polygon).
+  if (!on) return not_met("the containing triangle's safe start lies off the polygon's edges: not a start on the polygon");
+  json answer = io::answer(q);
+  if (answer.contains("error"))
+    throw io::InputError(io::ErrorCode::parse, "gait answered an error: " + answer.dump());
+  const std::string reason = answer.value("reason", "");
+  const bool at_limit = answer.value("stop", "") == stop_name(GaitStop::step_limit);
+  Outcome o = met(at_limit, {{"steps", answer.at("steps").size()}, {"oracle", {{"reason", reason}}}});
+  o.tags.push_back(at_limit ? "100 steps" : "dies");
   mark_degeneracies(o, polygon_degeneracies(poly));
   return o;
 }
@@ -440,8 +438,9 @@ std::vector<Claim> gait_claims() {
   c.push_back({"A.four_finger_gait", "non_robust_acute",
                "the paper's non-robust algorithm (precalculated slip, fingers reassigned at every event: a block or a "
                "contact about to slide off), acute triangle, any equilibrium start: reaches exactly the requested angle "
-               "(up to two turns): it never stops stuck or with a contact off its edge (runs that stall, their steps vanishing, "
-               "or still turn after 48 steps are counted apart)",
+               "(up to two turns), with the fixed policy of pushing every step to its first event: it never stops stuck, "
+               "stalled (its last 6 steps each below 2 atan 2^-10, the total below the request) or with a contact off "
+               "its edge (runs still turning after 48 steps without stalling are counted apart, undecided)",
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::slip_acute); },
                [](const json& q) { return check_gait(q, GaitReading::slip_acute); },
                {"more than 3 steps", "reassigned at a contact about to leave"}});
@@ -453,6 +452,14 @@ std::vector<Claim> gait_claims() {
       "the algorithm of section 2.2 as printed (steps 1-4: precalculated slip, fingers reassigned at "
       "every block or contact about to slide off) on the triangle it is given; the robust version "
       "needs lemma 3's condition, so its readings are variants";
+  c.push_back({"A.four_finger_gait", "non_robust_planned",
+               "the paper's non-robust algorithm with the planner's choice of slip ('precalculating the amount of "
+               "slip'), any triangle, any equilibrium start: some policy of a stated family - every step stops at a "
+               "fraction lambda in {1, 9/10, 3/4, 1/2} of its possible slip - reaches exactly the requested angle "
+               "(a stall is a failure of that policy; runs still turning after 48 steps are undecided)",
+               "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::slip_planned); },
+               [](const json& q) { return check_gait(q, GaitReading::slip_planned); },
+               {"not acute", "reached only by a smaller slip"}});
   for (auto& x : c) x.assesses_degeneracy = true;
   c.push_back({"A.four_finger_gait", "failure_explained",
                "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "
