@@ -1160,6 +1160,37 @@ TEST(Gait, SlipModeIsParsedAndBadModesAreNot) {
   EXPECT_EQ(code_of(ask(q)), "parse");
 }
 
+// The slip policy (A.four_finger_gait [non_robust_planned], MODEL.md section
+// 13): on the obtuse triangle of the corpus witness, pushing every step to its
+// first event leaves a contact at B = (3, -1) (acute) and the gait is stuck;
+// 9/10 of the possible slip per step reaches pi/2 exactly, every step ending
+// strictly before its event.
+TEST(Gait, SlipFractionIsThePlannersChoiceOfSlip) {
+  json q = query(
+      R"({"op":"gait","polygon":[["-3","-1"],["3","-1"],["0","5/4"]],"edges":[0,1,2],"P":["-3/5","-1"],"Q":["6/5","7/20"],"angle":{"z":["0","1"]},"mode":"slip","max_steps":48})");
+  json a = ask(q);
+  ASSERT_EQ(code_of(a), "") << a.dump();
+  EXPECT_EQ(a["reached"], false);
+  EXPECT_EQ(a["stop"], "stuck");
+  EXPECT_EQ(a["steps"][0]["end_contacts"][1], query(R"(["3","-1"])"));  // the contact stuck at B
+  q["slip_fraction"] = "9/10";
+  json b = ask(q);
+  ASSERT_EQ(code_of(b), "") << b.dump();
+  EXPECT_EQ(b["reached"], true);
+  EXPECT_TRUE(same_direction(ang(b["total"]).z, vec(0, 1)));
+  for (const auto& st : b["steps"])
+    if (st["event"] != "partial") EXPECT_FALSE(same_direction(pt(st["rotation"]["z"]), vec(1, 0)));  // every step moves
+  q["slip_fraction"] = "1";  // the default policy, written out
+  EXPECT_EQ(ask(q), a);
+  for (const char* bad : {"0", "-1/2", "3/2", "x"}) {
+    q["slip_fraction"] = bad;
+    expect_error(ask(q), "parse");
+  }
+  q["slip_fraction"] = "1/2";
+  q["mode"] = "robust";  // a slip policy without slip
+  expect_error(ask(q), "parse");
+}
+
 // Clockwise: edges in ccw order (0, 1, 2), a negative request -(2pi + pi/2).
 TEST(Gait, ClockwiseRequest) {
   json q = query(

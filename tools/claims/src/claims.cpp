@@ -87,7 +87,10 @@ Outcome run_case(const Claim& claim, Source& src, json* query_out) {
 
 void Tally::add(const Outcome& o) {
   ++cases;
-  if (!o.hypothesis) return;
+  if (!o.hypothesis) {  // a case outside the hypothesis may say which kind (counted apart, never required)
+    for (const auto& t : o.tags) ++tags["not met: " + t];
+    return;
+  }
   ++hypothesis;
   if (!o.holds) ++failures;
   if (!o.holds && o.degeneracies.empty()) ++nondegenerate_failures;

@@ -273,6 +273,7 @@ Outcome check_blocked_mechanics(const json& q, bool iff_containing = false) {
   o.tags.push_back(sign_of(alpha) == Sign::negative  ? "P would pull"
                    : sign_of(beta) == Sign::negative ? "V would pull"
                                                      : "compressive");
+  if (!compressive) o.tags.push_back(poly.size() == 3 ? "not compressive on a triangle" : "not compressive on a polygon");
   std::vector<std::string> deg = polygon_degeneracies(poly);
   if (P == V || V == W) deg.push_back("two fingers coincide");
   if (lambda == 0 || lambda == 1) deg.push_back("start at an end of r2");
