@@ -444,14 +444,11 @@ std::vector<Claim> gait_claims() {
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::slip_acute); },
                [](const json& q) { return check_gait(q, GaitReading::slip_acute); },
                {"more than 3 steps", "reassigned at a contact about to leave"}});
+  c.back().found = Found::fails;  // only through ties (events tie): MODEL.md section 13
   c.push_back({"A.four_finger_gait", "non_robust_any", "non_robust_acute for any triangle", "gait", E::to_find_out,
                [](Source& s) { return gait_query(s, GaitReading::slip_any); },
                [](const json& q) { return check_gait(q, GaitReading::slip_any); }, {"not acute"}});
   c.back().found = Found::fails;
-  c.back().headline =
-      "the algorithm of section 2.2 as printed (steps 1-4: precalculated slip, fingers reassigned at "
-      "every block or contact about to slide off) on the triangle it is given; the robust version "
-      "needs lemma 3's condition, so its readings are variants";
   c.push_back({"A.four_finger_gait", "non_robust_planned",
                "the paper's non-robust algorithm with the planner's choice of slip ('precalculating the amount of "
                "slip'), any triangle, any equilibrium start: some policy of a stated family - every step stops at a "
@@ -460,6 +457,11 @@ std::vector<Claim> gait_claims() {
                "gait", E::to_find_out, [](Source& s) { return gait_query(s, GaitReading::slip_planned); },
                [](const json& q) { return check_gait(q, GaitReading::slip_planned); },
                {"not acute", "reached only by a smaller slip"}});
+  c.back().found = Found::fails;
+  c.back().headline =
+      "the algorithm of section 2.2 as printed (steps 1-4, fingers reassigned at every block or contact about to "
+      "slide off) on the triangle it is given, with the planner's choice of 'the amount of slip' (a stated family "
+      "of policies); the robust version needs lemma 3's condition, so its readings are variants";
   for (auto& x : c) x.assesses_degeneracy = true;
   c.push_back({"A.four_finger_gait", "failure_explained",
                "acute triangle: a robust gait that stops at a step s >= 1 with a contact leaving had that step's finger "
