@@ -166,7 +166,7 @@ FT fraction_of_slip(const ExtendedSurd<FT>& t_event, const FT& lambda, bool ccw,
   }
   if (auto tr = t_event.value.rational()) return FT(lambda * *tr);
   short_of = true;
-  return FT(lambda * rational_short_of(t_event.value, 32));
+  return FT(lambda * simplest_short_of(t_event.value, 32));
 }
 
 }  // namespace detail

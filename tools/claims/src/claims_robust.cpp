@@ -335,7 +335,7 @@ json gait_model_query(Source& src) {
   StepGraph<Q> g(poly);
   json q = {{"op", "robust"}, {"polygon", to_json(verts)}};
   if (g.nodes().empty()) return q;
-  q["start"] = {{"node", src.pick(g.nodes().size())}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
+  q["gait_start"] = {{"node", src.pick(g.nodes().size())}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
   return q;
 }
 
@@ -398,10 +398,10 @@ bool one_sense(const StepGraph<Q>& g, const std::vector<std::size_t>& links) {
 /// along the cycle runs 100 steps; from a start in W_m minus W_{m+1} it makes
 /// exactly m blocked steps along the model's chain and fails at the next.
 Outcome check_gait_agrees(const json& q) {
-  if (!q.contains("start")) return not_met("no node with regions");
+  if (!q.contains("gait_start")) return not_met("no node with regions");
   Decided d(q);
-  const std::size_t a = q.at("start").at("node").get<std::size_t>();
-  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  const std::size_t a = q.at("gait_start").at("node").get<std::size_t>();
+  const Q lambda = io::rational_from_json<Q>(q.at("gait_start").at("lambda"), "gait_start.lambda");
   // Both kinds of polygon are counted: on irrational lengths the gait runs in
   // the field of the edge lengths (exact_gait_from), never stopping "irrational".
   const char* lengths = d.g.basis().size() > 1 ? "irrational lengths" : "rational lengths";
@@ -466,13 +466,13 @@ Outcome check_gait_agrees(const json& q) {
 /// iff T_L is not a pure translation by a nonzero vector (a rotation about a
 /// point, or the identity, keeps every orbit bounded).
 Outcome check_finger_bound(const json& q) {
-  if (!q.contains("start")) return not_met("no node with regions");
+  if (!q.contains("gait_start")) return not_met("no node with regions");
   Decided d(q);
   if (d.g.basis().size() > 1) return not_met("irrational edge lengths: the gait's poses are not all rational");
   if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
   const auto& c = *d.res.cycle;
   if (!one_sense(d.g, c.links)) return not_met("the cycle mixes senses (the gait turns one way)");
-  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  const Q lambda = io::rational_from_json<Q>(q.at("gait_start").at("lambda"), "gait_start.lambda");
   auto st = safe_start(d.g, c, lambda);
   if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
   const SafeStart& ss = std::get<SafeStart>(st);
@@ -513,18 +513,18 @@ json three_finger_query(Source& src) {
   ConvexPolygon<Q> poly(verts);
   StepGraph<Q> g(poly);
   json q = {{"op", "robust"}, {"polygon", to_json(verts)}};
-  if (!g.nodes().empty()) q["start"] = {{"node", 0}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
+  if (!g.nodes().empty()) q["gait_start"] = {{"node", 0}, {"lambda", to_json(gen_unit_parameter(src, 24))}};
   return q;
 }
 
 Outcome check_three_finger(const json& q) {
-  if (!q.contains("start")) return not_met("no node with regions");
+  if (!q.contains("gait_start")) return not_met("no node with regions");
   Decided d(q);
   if (d.poly.size() != 3) return not_met("the three-finger statement is about a triangle");
   if (d.g.basis().size() > 1) return not_met("irrational edge lengths");
   if (!d.robust() || !d.res.cycle || !d.res.cycle->positive_length) return not_met("no cycle certificate");
   const auto& c = *d.res.cycle;
-  const Q lambda = io::rational_from_json<Q>(q.at("start").at("lambda"), "start.lambda");
+  const Q lambda = io::rational_from_json<Q>(q.at("gait_start").at("lambda"), "gait_start.lambda");
   auto st = safe_start(d.g, c, lambda);
   if (auto* why = std::get_if<std::string>(&st)) return not_met(*why);
   const SafeStart& ss = std::get<SafeStart>(st);
