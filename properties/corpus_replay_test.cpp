@@ -37,10 +37,9 @@ TEST(CorpusReplay, EveryEntryStillShowsItsFailure) {
       ASSERT_FALSE(answer.contains("error")) << answer.dump();
       for (const auto& [field, value] : expected.items()) EXPECT_EQ(answer.at(field), value) << "oracle field " << field;
     }
-    Outcome o = claim->check(e.at("input"));
-    EXPECT_TRUE(o.hypothesis);
-    EXPECT_FALSE(o.holds);
-    EXPECT_EQ(o.witness, e.at("witness"));
+    const Recheck r = recheck_failure(*claim, e.at("input"));  // the re-check dexrot merge runs on a shard's failures
+    EXPECT_TRUE(r.fails()) << r.problem;
+    EXPECT_EQ(r.outcome.witness, e.at("witness"));
     ++replayed;
   }
   std::cout << "[ corpus   ] replayed " << replayed << " counterexamples\n";

@@ -5,7 +5,7 @@
 set(DEXROT_DRAW_SOURCES
     dexrot/draw.cpp dexrot/draw/decimal.cpp dexrot/draw/text.cpp dexrot/draw/scene.cpp
     dexrot/draw/ops_motion.cpp dexrot/draw/ops_blocking.cpp dexrot/draw/ops_containing.cpp
-    dexrot/draw/ops_friction.cpp dexrot/draw/ops_gait.cpp dexrot/draw/ops_robust.cpp
+    dexrot/draw/ops_friction.cpp dexrot/draw/ops_gait.cpp dexrot/draw/ops_robust.cpp dexrot/draw/ops_refused.cpp
     dexrot/draw/frame.cpp dexrot/draw/svg.cpp)
 
 if(DEXROT_BUILD_TOOLS)
@@ -14,12 +14,14 @@ if(DEXROT_BUILD_TOOLS)
   add_library(dexrot_cli STATIC dexrot/cli.cpp ${DEXROT_DRAW_SOURCES})
   target_include_directories(dexrot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
   target_link_libraries(dexrot_cli PUBLIC dexrot::io CLI11::CLI11)
-  add_executable(dexrot dexrot/main.cpp dexrot/verify.cpp)
-  target_link_libraries(dexrot PRIVATE dexrot_cli dexrot::io dexrot::claims)
-  # verify's shard reports name the build; merge refuses shards of another one.
-  target_compile_definitions(dexrot PRIVATE DEXROT_VERSION="${PROJECT_VERSION}")
+  # verify and merge apart from main (tools/dexrot/merge_test.cpp, fuzz/merge_shards.cpp).
   find_package(Threads REQUIRED)
-  target_link_libraries(dexrot PRIVATE Threads::Threads)
+  add_library(dexrot_verify STATIC dexrot/verify.cpp)
+  target_link_libraries(dexrot_verify PUBLIC dexrot_cli dexrot::io dexrot::claims Threads::Threads)
+  # verify's shard reports name the build; merge refuses shards of another one.
+  target_compile_definitions(dexrot_verify PRIVATE DEXROT_VERSION="${PROJECT_VERSION}")
+  add_executable(dexrot dexrot/main.cpp)
+  target_link_libraries(dexrot PRIVATE dexrot_verify)
   install(TARGETS dexrot)
 endif()
 
@@ -35,6 +37,33 @@ if(DEXROT_BUILD_TESTS)
     add_executable(adversarial_test dexrot/adversarial_test.cpp)
     target_link_libraries(adversarial_test PRIVATE dexrot_cli dexrot::io_testing GTest::gtest_main)
     gtest_discover_tests(adversarial_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adversarial TIMEOUT 120)
+  endif()
+  # Issue 20 item 7: every `... | dexrot oracle` example of ORACLE.md and README.md prints what the binary answers.
+  add_test(NAME doc_examples
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples_test.sh $<TARGET_FILE:dexrot>
+                   ${PROJECT_SOURCE_DIR}/tools/io/ORACLE.md ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(doc_examples PROPERTIES TIMEOUT 300)
+  # Issue 20 item 3: `dexrot draw` draws every corpus entry (a refused input too), and each SVG parses as XML.
+  find_program(DEXROT_XMLLINT xmllint)
+  if(DEXROT_XMLLINT)
+    add_test(NAME draw_every_corpus_entry
+             COMMAND bash -c [=[
+               d=$0 x=$1 corpus=$2 w=$3 bad=0 n=0; rm -rf "$w"; mkdir -p "$w"
+               while IFS= read -r -d '' f; do
+                 n=$((n + 1))
+                 timeout 60 "$d" draw "$f" -o "$w/out.svg" 2>"$w.err" || { echo "FAIL: draw $f: exit $?"; cat "$w.err"; bad=1; continue; }
+                 "$x" --noout "$w/out.svg" 2>"$w.err" || { echo "FAIL: $f: the SVG does not parse"; cat "$w.err"; bad=1; }
+               done < <(find "$corpus" -name '*.json' -print0 | sort -z)
+               echo "draw_every_corpus_entry: $n entries drawn and parsed"
+               [ $n -gt 0 ] && exit $bad]=] $<TARGET_FILE:dexrot> ${DEXROT_XMLLINT} ${PROJECT_SOURCE_DIR}/corpus/counterexamples
+                     ${CMAKE_CURRENT_BINARY_DIR}/draw_every_corpus_entry)
+    set_tests_properties(draw_every_corpus_entry PROPERTIES TIMEOUT 600)
+  endif()
+  # Issue 20: dexrot merge on edited (untrusted) shard reports.
+  if(TARGET dexrot_verify)
+    add_executable(merge_test dexrot/merge_test.cpp)
+    target_link_libraries(merge_test PRIVATE dexrot_verify dexrot::io_testing GTest::gtest_main)
+    gtest_discover_tests(merge_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
@@ -71,6 +100,15 @@ if(DEXROT_BUILD_TESTS)
               exit "${PIPESTATUS[1]}"); rc=$?
              [ $rc -eq 1 ] && grep -qF 'Broken pipe (the reader closed the pipe)' "$w.err" && [ "$(wc -l <"$w.out")" -eq 1 ] ||
                fail "reader gone, SIGPIPE ignored: exit $rc"
+             # Issue 20 item 5: stdin a file (it never blocks, so the answers go out in 64 KiB blocks), the
+             # reader gone after 100000 bytes: the line named is past every answer the reader got whole.
+             for n in $(seq 1 30000); do echo "{\"op\":\"ops\",\"id\":$n}"; done >"$w.file"
+             (trap '' PIPE; timeout 60 "$d" oracle <"$w.file" 2>"$w.err" | head -c 100000 >"$w.out"
+              exit "${PIPESTATUS[0]}"); rc=$?
+             line=$(sed -n 's/.*cannot write the answer to line \([0-9]*\):.*/\1/p' "$w.err")
+             got=$(wc -l <"$w.out")
+             [ $rc -eq 1 ] && [ -n "$line" ] && [ "$line" -gt "$got" ] && [ "$got" -gt 100 ] && [ "$line" -le 30000 ] ||
+               fail "stdin a file, reader gone after $got answers: exit $rc, line '$line'"
              # SIGPIPE at its default: killed by it, quietly.
              if env --default-signal=PIPE true 2>/dev/null; then
                yes '{"op":"ops"}' | timeout -s KILL 60 env --default-signal=PIPE "$d" oracle 2>"$w.err" | head -n 1 >/dev/null

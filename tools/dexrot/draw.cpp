@@ -41,9 +41,8 @@ using namespace drawing;
 
 namespace {
 
-/// The oracle's answer to the query; throws its error as InputError.
-json validate_with_oracle(const json& query) {
-  json ans = io::answer(query);
+/// The oracle's answer `ans`; throws its error as InputError.
+json checked_answer(json ans) {
   std::string code = io::error_code_of(ans);
   if (code.empty()) return ans;
   std::string message = ans["error"].value("message", "");
@@ -65,10 +64,22 @@ std::vector<std::string> drawable_ops() {
 std::string draw_svg(const json& input) {
   const bool entry = input.is_object() && input.contains("input") && input["input"].is_object();
   const json& query = entry ? input["input"] : input;
-  const json answer = validate_with_oracle(query);  // not an object, no op, unknown op, bad fields: the oracle's error
-  const std::string op = query["op"].get<std::string>();
+  // A corpus entry whose failure is the oracle's refusal (witness.oracle.error_code)
+  // is drawn as the refused input; any other refusal is draw's error.
+  const json* refusal = entry && input.contains("witness") && input["witness"].is_object() &&
+                                input["witness"].contains("oracle") && input["witness"]["oracle"].is_object() &&
+                                input["witness"]["oracle"].contains("error_code") &&
+                                input["witness"]["oracle"]["error_code"].is_string()
+                            ? &input["witness"]["oracle"]["error_code"]
+                            : nullptr;
+  json answer = io::answer(query);
+  if (refusal && (io::error_code_of(answer) != refusal->get<std::string>() || !io::code_named(io::error_code_of(answer))))
+    refusal = nullptr;
+  if (!refusal) answer = checked_answer(std::move(answer));  // not an object, no op, unknown op, bad fields: the oracle's error
+  const std::string op = query.contains("op") && query["op"].is_string() ? query["op"].get<std::string>() : "?";
   Picture pic;
-  if (op == "motion" || op == "track") pic = draw_motion(query, op == "track");
+  if (refusal) pic = draw_refused(query, refusal->get<std::string>(), answer["error"].value("message", ""));
+  else if (op == "motion" || op == "track") pic = draw_motion(query, op == "track");
   else if (op == "reach") pic = draw_reach(query);
   else if (op == "regions") pic = draw_regions(query);
   else if (op == "containing_triangles") pic = draw_containing(query);
@@ -100,16 +111,9 @@ std::string draw_svg(const json& input) {
 std::string draw_svg_text(std::string_view text) {
   if (text.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos)
     throw io::InputError(io::ErrorCode::parse, "empty input: expected one JSON object, such as {\"op\": \"track\", ...}");
-  io::check_json_depth(text);  // the oracle's guard: copying and printing deeper JSON could overflow the stack
-  json input;
-  try {
-    input = json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {
-    std::string_view what = e.what();
-    std::size_t close = what.find("] ");
-    throw io::InputError(io::ErrorCode::parse,
-                         "malformed JSON: " + std::string(close == std::string_view::npos ? what : what.substr(close + 2)));
-  }
+  // The oracle's reader: the nesting guard (copying and printing deeper JSON
+  // could overflow the stack), a NUL byte, malformed JSON.
+  const json input = io::parse_json_text(text);
   return draw_svg(input);
 }
 

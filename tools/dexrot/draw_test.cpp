@@ -8,6 +8,8 @@
 #include "dexrot/io/testing.hpp"
 
 #include <gtest/gtest.h>
+
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -271,7 +273,7 @@ TEST(Draw, ForceClosureDrawsFrictionCones) {
 
 TEST(Draw, EveryCorpusEntry) {
   namespace fs = std::filesystem;
-  std::size_t files = 0;
+  std::size_t files = 0, drawn = 0, refused = 0;
   for (const auto& f : fs::recursive_directory_iterator(counterexamples_dir())) {
     if (!f.is_regular_file() || f.path().extension() != ".json") continue;
     ++files;
@@ -280,15 +282,17 @@ TEST(Draw, EveryCorpusEntry) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     json entry = json::parse(text);
     std::string svg;
+    ASSERT_NO_THROW(svg = draw_svg_text(text));  // every entry, a refused input included (issue 20 item 3)
+    ++drawn;
     if (entry["witness"]["oracle"].contains("error_code")) {
-      // The failure is the oracle's refusal of the input (L5.chain [any_pusher_start]):
-      // there is no motion to draw, and draw says why with the oracle's code.
-      try {
-        draw_svg_text(text);
-        ADD_FAILURE() << "expected the oracle's error";
-      } catch (const dexrot::io::InputError& e) {
-        EXPECT_EQ(std::string(dexrot::io::code_name(e.code())), entry["witness"]["oracle"]["error_code"].get<std::string>());
-      }
+      // The failure is the oracle's refusal of the input (L5.chain [any_pusher_start],
+      // S2.3.polygon_gait [triangle_safe_start]): the refused input, the refusal said.
+      EXPECT_TRUE(well_formed(svg));
+      const std::string code = entry["witness"]["oracle"]["error_code"].get<std::string>();
+      EXPECT_TRUE(has(svg, "the oracle refuses this input (" + code + ")")) << code;
+      EXPECT_TRUE(has(svg, entry["claim"].get<std::string>() + " [" + entry["reading"].get<std::string>() + "]"));
+      EXPECT_TRUE(has(svg, "on no edge") || has(svg, "M = (")) << "the contact off its edge is drawn";
+      ++refused;
       continue;
     }
     ASSERT_NO_THROW(svg = draw_svg_text(text));
@@ -304,6 +308,21 @@ TEST(Draw, EveryCorpusEntry) {
     if (op == "gait") EXPECT_TRUE(has(svg, "step 0"));
   }
   EXPECT_GT(files, 0u) << "no corpus files under " << DEXROT_CORPUS_DIR;
+  EXPECT_EQ(drawn, files);
+  EXPECT_GT(refused, 0u);
+  std::cout << "[ draw     ] " << drawn << " of " << files << " corpus entries drawn (" << refused
+            << " refused inputs)\n";
+}
+
+// Issue 20 item 4: a NUL byte in the file is malformed JSON, as in an oracle line.
+TEST(Draw, ANulByteIsMalformedJson) {
+  try {
+    draw_svg_text(std::string("{\"op\":\"ops\"}\0garbage", 20));
+    ADD_FAILURE() << "no error";
+  } catch (const dexrot::io::InputError& e) {
+    EXPECT_EQ(e.code(), dexrot::io::ErrorCode::parse);
+    EXPECT_NE(std::string(e.what()).find("NUL byte"), std::string::npos) << e.what();
+  }
 }
 
 /// The InputError code and message of draw_svg(q), which must equal the oracle's.

@@ -19,6 +19,7 @@
 // cache). RapidCheck is not linked into dexrot (only into the property suites).
 #include "verify.hpp"
 
+#include "cli.hpp"
 #include "draw.hpp"
 
 #include "dexrot/io/oracle.hpp"
@@ -565,9 +566,20 @@ json found_json(const std::vector<Found>& found) {
 
 /// found_json read back; throws json::exception or std::runtime_error when malformed.
 std::vector<Found> found_of(const json& j) {
+  if (!j.is_array()) throw std::runtime_error("not an array");
+  if (j.size() > kShrinkStarts) throw std::runtime_error("more than " + std::to_string(kShrinkStarts) + " failures");
   std::vector<Found> out;
-  for (const auto& f : j) out.push_back({f.at("case").get<std::size_t>(), f.at("choices").get<claims::Choices>()});
-  if (out.size() > kShrinkStarts) throw std::runtime_error("more than " + std::to_string(kShrinkStarts) + " failures");
+  for (const auto& f : j) {
+    if (!f.is_object() || !f.contains("case") || !f.at("case").is_number_unsigned() || !f.contains("choices") ||
+        !f.at("choices").is_array())
+      throw std::runtime_error("a failure is not {\"case\": N, \"choices\": [...]}");
+    Found found{f.at("case").get<std::size_t>(), {}};
+    for (const auto& c : f.at("choices")) {
+      if (!c.is_number_unsigned()) throw std::runtime_error("a choice is not an unsigned integer: " + c.dump().substr(0, 40));
+      found.choices.push_back(c.get<std::uint64_t>());
+    }
+    out.push_back(std::move(found));
+  }
   return out;
 }
 
@@ -579,6 +591,113 @@ struct Shard {
 };
 
 std::string shard_name(const Shard& s) { return std::to_string(s.k) + "/" + std::to_string(s.n); }
+
+/// The unsigned integer `obj[key]` in lo..hi; throws std::runtime_error naming the field.
+std::uint64_t bounded_count(const json& obj, const char* key, std::uint64_t lo, std::uint64_t hi) {
+  if (!obj.is_object() || !obj.contains(key)) throw std::runtime_error(std::string("no \"") + key + "\"");
+  const json& v = obj.at(key);
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() < lo || v.get<std::uint64_t>() > hi)
+    throw std::runtime_error(std::string("\"") + key + "\" is " + v.dump().substr(0, 40) + ", not an integer in " +
+                             std::to_string(lo) + ".." + std::to_string(hi));
+  return v.get<std::uint64_t>();
+}
+
+/// One failure of a shard, checked as the corpus replay checks an entry: its
+/// case must be one of the shard's, its choices the ones that case draws, and
+/// the claim's check on the query they generate must fail (without
+/// degeneracy, for a clean failure). Throws std::runtime_error saying why not.
+void recheck_found(const Claim& claim, const Found& f, const Shard& s, std::uint64_t seed, std::size_t all,
+                   bool clean) {
+  const std::string what = std::string(clean ? "clean failure" : "failure") + " at case " + std::to_string(f.index);
+  if (f.index >= all || f.index % s.n != s.k - 1)
+    throw std::runtime_error(claim.label() + ": " + what + " is not a case of shard " + shard_name(s));
+  claims::PrngSource src(claims::case_seed(seed, claim.label(), f.index));
+  try {
+    claims::run_case(claim, src);
+  } catch (const std::exception&) {  // the case errs: its choices are what it drew before
+  }
+  if (src.drawn() != f.choices)
+    throw std::runtime_error(claim.label() + ": " + what + " records the choices " +
+                             json(f.choices).dump().substr(0, 80) + ", not the ones case " + std::to_string(f.index) +
+                             " draws");
+  const claims::Recheck r = claims::recheck_choices(claim, f.choices, clean);
+  if (!r.fails()) throw std::runtime_error(claim.label() + ": " + what + " does not fail: " + r.problem);
+}
+
+/// What a shard says of one reading, read field by field and checked: the
+/// tally adds up, it covers exactly the shard's share of the cases, and each
+/// recorded failure fails when re-checked. Throws std::runtime_error.
+Part checked_part(const Claim& claim, const json& j, const Shard& s, std::uint64_t seed, std::size_t cases) {
+  const std::string who = claim.label() + ": ";
+  auto count = [&](const json& obj, const char* key) {
+    try {
+      return static_cast<std::size_t>(bounded_count(obj, key, 0, SIZE_MAX));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(who + e.what());
+    }
+  };
+  Part p;
+  if (!j.contains("tally") || !j.at("tally").is_object()) throw std::runtime_error(who + "no \"tally\" object");
+  const json& t = j.at("tally");
+  p.tally.cases = count(t, "cases");
+  p.tally.hypothesis = count(t, "hypothesis");
+  p.tally.failures = count(t, "failures");
+  p.tally.nondegenerate_failures = count(t, "nondegenerate_failures");
+  if (!t.contains("tags") || !t.at("tags").is_object()) throw std::runtime_error(who + "the tally has no \"tags\" object");
+  for (const auto& [tag, n] : t.at("tags").items()) p.tally.tags[tag] = count(t.at("tags"), tag.c_str());
+  p.errors = count(j, "errors");
+  if (p.errors) {
+    const json* fe = j.contains("first_error") ? &j.at("first_error") : nullptr;
+    if (!fe || !fe->is_object() || !fe->contains("message") || !fe->at("message").is_string())
+      throw std::runtime_error(who + "errors without a \"first_error\" {\"case\", \"message\"}");
+    p.first_error_case = count(*fe, "case");
+    p.first_error = fe->at("message").get<std::string>();
+  }
+  for (auto [key, list] : {std::pair{"failures", &p.failures}, std::pair{"clean_failures", &p.clean_failures}}) {
+    if (!j.contains(key) || !j.at(key).is_array()) throw std::runtime_error(who + "no \"" + key + "\" array");
+    try {
+      *list = found_of(j.at(key));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(who + "\"" + key + "\": " + e.what());
+    }
+  }
+  if (!j.contains("seconds") || !j.at("seconds").is_number()) throw std::runtime_error(who + "\"seconds\" is not a number");
+  p.seconds = j.at("seconds").get<double>();
+  // The tally adds up (Tally::add: a failure meets the hypothesis, a tag is counted only then).
+  const claims::Tally& y = p.tally;
+  if (y.hypothesis > y.cases || y.failures > y.hypothesis || y.nondegenerate_failures > y.failures)
+    throw std::runtime_error(who + "the tally does not add up (cases " + std::to_string(y.cases) + ", hypothesis " +
+                             std::to_string(y.hypothesis) + ", failures " + std::to_string(y.failures) +
+                             ", non-degenerate failures " + std::to_string(y.nondegenerate_failures) + ")");
+  for (const auto& [tag, n] : y.tags)
+    if (n > y.hypothesis)
+      throw std::runtime_error(who + "the tally counts sub-case " + tag + " " + std::to_string(n) +
+                               " times, more than the cases meeting the hypothesis");
+  // This shard's share of the reading's cases: every index with index % N == K - 1.
+  const std::size_t all = cases * claim.case_factor;
+  const std::size_t share = all > s.k - 1 ? (all - (s.k - 1) + s.n - 1) / s.n : 0;
+  if (y.cases > share || p.errors > share - y.cases || y.cases + p.errors != share)
+    throw std::runtime_error(who + std::to_string(y.cases) + " cases and " + std::to_string(p.errors) +
+                             " errors, its share is " + std::to_string(share) + " cases");
+  if (p.errors && (p.first_error_case >= all || p.first_error_case % s.n != s.k - 1))
+    throw std::runtime_error(who + "its first error is at case " + std::to_string(p.first_error_case) +
+                             ", not a case of shard " + shard_name(s));
+  // The recorded failures are the first kShrinkStarts of the tally's, in case order.
+  if (p.failures.size() != std::min(y.failures, kShrinkStarts) ||
+      p.clean_failures.size() != std::min(y.nondegenerate_failures, kShrinkStarts))
+    throw std::runtime_error(who + "the tally counts " + std::to_string(y.failures) + " failures (" +
+                             std::to_string(y.nondegenerate_failures) + " non-degenerate) but the shard records " +
+                             std::to_string(p.failures.size()) + " (" + std::to_string(p.clean_failures.size()) +
+                             " clean); it must record the first " + std::to_string(kShrinkStarts) + " of each");
+  for (auto [list, clean] : {std::pair{&p.failures, false}, std::pair{&p.clean_failures, true}}) {
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      if (i > 0 && (*list)[i].index <= (*list)[i - 1].index)
+        throw std::runtime_error(who + "its failures are not in increasing case order");
+      recheck_found(claim, (*list)[i], s, seed, all, clean);
+    }
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -712,17 +831,24 @@ int run_merge(const MergeOptions& opts) {
       return 2;
     }
     try {
-      s.doc = json::parse(in);
-      if (!s.doc.is_object() || s.doc.value("format", std::string()) != kShardFormat)
+      // Shards are untrusted input (other machines write them): the oracle's
+      // reader (nesting guard, NUL bytes), then every field checked before use.
+      std::ostringstream text;
+      text << in.rdbuf();
+      if (!in && !in.eof()) throw std::runtime_error("cannot read it");
+      s.doc = io::parse_json_text(text.str());
+      const json* format = s.doc.is_object() && s.doc.contains("format") ? &s.doc.at("format") : nullptr;
+      if (!format || !format->is_string() || *format != kShardFormat)
         throw std::runtime_error("no \"format\": \"" + std::string(kShardFormat) + "\"");
-      s.k = s.doc.at("shard").get<std::size_t>();
-      s.n = s.doc.at("shards").get<std::size_t>();
-      s.doc.at("seed").get<std::uint64_t>();
-      s.doc.at("cases").get<std::size_t>();
-      s.doc.at("only").get<std::string>();
-      s.doc.at("dexrot").get<std::string>();
-      s.doc.at("claims_fingerprint").get<std::string>();
-      if (s.k < 1 || s.k > s.n) throw std::runtime_error("shard " + shard_name(s) + " is not K/N with 1 <= K <= N");
+      s.n = bounded_count(s.doc, "shards", 1, max_shards);
+      s.k = bounded_count(s.doc, "shard", 1, s.n);
+      bounded_count(s.doc, "seed", 0, UINT64_MAX);
+      bounded_count(s.doc, "cases", 1, max_verify_cases);
+      for (const char* field : {"only", "dexrot", "claims_fingerprint"})
+        if (!s.doc.contains(field) || !s.doc.at(field).is_string())
+          throw std::runtime_error(std::string("\"") + field + "\" is not a string");
+      if (s.doc.contains("wall_seconds") && !s.doc.at("wall_seconds").is_number())
+        throw std::runtime_error("\"wall_seconds\" is not a number");
     } catch (const std::exception& e) {
       std::cerr << who << ": " << file << " is not a shard report of dexrot verify --shard K/N (" << e.what() << ")\n";
       return 2;
@@ -780,39 +906,16 @@ int run_merge(const MergeOptions& opts) {
                                  " readings, --only '" + only + "' selects " + std::to_string(selected.size()));
       for (std::size_t r = 0; r < selected.size(); ++r) {
         const json& j = readings.at(r);
-        if (j.at("reading") != selected[r]->label())
-          throw std::runtime_error("reading " + std::to_string(r + 1) + " is " + j.at("reading").dump() + ", not " +
-                                   selected[r]->label());
-        Part p;
-        const json& t = j.at("tally");
-        p.tally.cases = t.at("cases").get<std::size_t>();
-        p.tally.hypothesis = t.at("hypothesis").get<std::size_t>();
-        p.tally.failures = t.at("failures").get<std::size_t>();
-        p.tally.nondegenerate_failures = t.at("nondegenerate_failures").get<std::size_t>();
-        p.tally.tags = t.at("tags").get<std::map<std::string, std::size_t>>();
-        p.errors = j.at("errors").get<std::size_t>();
-        if (p.errors) {
-          p.first_error_case = j.at("first_error").at("case").get<std::size_t>();
-          p.first_error = j.at("first_error").at("message").get<std::string>();
-        }
-        p.failures = found_of(j.at("failures"));
-        p.clean_failures = found_of(j.at("clean_failures"));
-        p.seconds = j.at("seconds").get<double>();
-        // This shard's share of the reading's cases: every index with index % N == K - 1.
-        const std::size_t all = cases * selected[r]->case_factor;
-        const std::size_t share = all > s.k - 1 ? (all - (s.k - 1) + n - 1) / n : 0;
-        if (p.tally.cases + p.errors != share)
-          throw std::runtime_error(selected[r]->label() + ": " + std::to_string(p.tally.cases + p.errors) +
-                                   " cases, its share is " + std::to_string(share));
-        for (const auto* list : {&p.failures, &p.clean_failures})
-          for (const Found& f : *list)
-            if (f.index >= all || f.index % n != s.k - 1)
-              throw std::runtime_error(selected[r]->label() + ": failure at case " + std::to_string(f.index) +
-                                       " is not a case of shard " + shard_name(s));
-        parts[r].absorb(std::move(p));
+        if (!j.is_object() || !j.contains("reading") || j.at("reading") != selected[r]->label())
+          throw std::runtime_error("reading " + std::to_string(r + 1) + " is " +
+                                   (j.is_object() && j.contains("reading") ? j.at("reading").dump().substr(0, 100)
+                                                                           : std::string("missing")) +
+                                   ", not " + selected[r]->label());
+        parts[r].absorb(checked_part(*selected[r], j, s, seed, cases));
       }
     } catch (const std::exception& e) {
-      std::cerr << who << ": " << s.file << ": malformed shard report (" << e.what() << ")\n";
+      std::cerr << who << ": " << s.file << ": refused: " << e.what()
+                << " (a shard is untrusted input: edited, damaged or not written by dexrot verify --shard)\n";
       return 2;
     }
   }
@@ -821,7 +924,8 @@ int run_merge(const MergeOptions& opts) {
   std::vector<Row> rows = make_rows(selected, std::move(parts));
   json shard_times = json::array();
   for (const Shard& s : shards)
-    shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file}, {"wall_seconds", s.doc.value("wall_seconds", 0.0)}});
+    shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file},
+                           {"wall_seconds", s.doc.contains("wall_seconds") ? s.doc.at("wall_seconds") : json(0.0)}});
   const unsigned jobs = resolve_jobs(opts.jobs);
   return finish(rows, {.seed = seed, .cases = cases, .report_dir = opts.report_dir, .corpus_dir = opts.corpus_dir,
                        .jobs = jobs, .progress = opts.progress, .who = who,

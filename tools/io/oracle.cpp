@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <istream>
 #include <map>
@@ -214,6 +216,7 @@ json dispatch(const json& query) {
   std::optional<Handler> handler = find_handler(name);
   if (!handler)
     throw InputError(ErrorCode::unsupported, "unknown op \"" + excerpt(name) + "\"; supported ops: " + join(op_names()));
+  backend_of(query);          // every op reads "backend" the same way (a bad one is parse, ops included)
   check_budget(name, query);  // too_large before any work when the estimate exceeds the budget
   json out = (*handler)(query);
   if (!out.is_object()) throw std::logic_error("op \"" + name + "\" returned " + describe_type(out) + ", not an object");
@@ -356,16 +359,11 @@ TextAnswer answer_for_text(std::string_view line) {
     return {error_answer(too_large, "the line has more than " + std::to_string(max_line_bytes) + " bytes"), {}};
   if (is_blank(line))
     return {error_answer(parse, "empty line: expected one JSON object per line, such as {\"op\": \"ops\"}"), {}};
-  try {
-    check_json_depth(line);
-  } catch (const InputError& e) {
-    return {error_answer(code_name(e.code()), e.what()), {}};
-  }
   json query;
   try {
-    query = json::parse(line.data(), line.data() + line.size());
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e999
-    return {error_answer(parse, "malformed JSON: " + parse_error_message(e)), {}};
+    query = parse_json_text(line);
+  } catch (const InputError& e) {  // nested too deep, a NUL byte, malformed JSON
+    return {error_answer(code_name(e.code()), e.what()), {}};
   }
   TextAnswer out;
   out.text.query = &query;
@@ -500,6 +498,8 @@ class FdOutBuf : public std::streambuf {
  public:
   explicit FdOutBuf(int fd) : fd_(fd) { setp(data_, data_ + sizeof data_); }
   int error() const { return error_; }
+  /// Bytes write(2) took so far (the reader may have them; what is still buffered is not counted).
+  std::uint64_t written() const { return written_; }
 
  protected:
   int_type overflow(int_type c) override {
@@ -520,6 +520,7 @@ class FdOutBuf : public std::streambuf {
       ssize_t n = ::write(fd_, p, static_cast<std::size_t>(stop - p));
       if (n > 0) {
         p += n;
+        written_ += static_cast<std::uint64_t>(n);
         continue;
       }
       int err = n == 0 ? EIO : errno;
@@ -533,28 +534,43 @@ class FdOutBuf : public std::streambuf {
 
   int fd_;
   int error_ = 0;
+  std::uint64_t written_ = 0;
   char data_[1 << 16];
 };
 
 /// run_oracle, with `write_detail` saying why a write failed. With `fd_in`
-/// (the buffer under `in`), answers are flushed only before a read that would
-/// block and at the end; otherwise after each answer.
+/// and `fd_out` (the buffers under `in` and `out`), answers are flushed only
+/// before a read that would block and at the end; otherwise after each answer.
+/// StreamEnd::answers counts the answers whose every byte was written: on the
+/// descriptors, by the bytes write(2) took (fd_out->written()), so a write
+/// error names the first answer the reader did not get whole, however many
+/// answers were buffered before it (issue 20 item 5: a file on stdin never
+/// blocks, so nothing is flushed until the 64 KiB buffer fills).
 StreamEnd run_stream(std::istream& in, std::ostream& out, const std::function<std::string()>& write_detail,
-                     FdInBuf* fd_in = nullptr) {
+                     FdInBuf* fd_in = nullptr, const FdOutBuf* fd_out = nullptr) {
   StreamEnd end;
-  std::size_t unflushed = 0;  // answers written to `out` but not yet flushed (fd_in only)
+  std::uint64_t queued = 0;           // bytes of the answers given to `out` (fd_in only)
+  std::deque<std::uint64_t> pending;  // where each answer not yet counted ends, in `queued` bytes (fd_in only)
   bool write_failed = false;
+  auto settle = [&] {  // counts the answers the descriptor took whole
+    const std::uint64_t taken = fd_out != nullptr ? fd_out->written() : (write_failed ? 0 : queued);
+    while (!pending.empty() && pending.front() <= taken) {
+      pending.pop_front();
+      ++end.answers;
+    }
+  };
   auto flush = [&] {
-    if (write_failed || unflushed == 0) return;
+    if (write_failed || pending.empty()) return;
     try {
       out.flush();
       write_failed = out.fail();
     } catch (...) {  // `out` has exceptions enabled
       write_failed = true;
     }
-    if (!write_failed) end.answers += std::exchange(unflushed, 0);
+    settle();
   };
   auto write_error = [&] {
+    settle();
     end.kind = StreamEnd::Kind::write_error;
     end.message = "cannot write the answer to line " + std::to_string(end.answers + 1) + ": " + write_detail();
     return end;
@@ -588,9 +604,13 @@ StreamEnd run_stream(std::istream& in, std::ostream& out, const std::function<st
     } catch (...) {  // `out` has exceptions enabled
       write_failed = true;
     }
+    if (fd_in != nullptr) {
+      queued += answer.size() + 1;
+      pending.push_back(queued);
+      settle();
+    }
     if (write_failed) break;
-    if (fd_in != nullptr) ++unflushed;
-    else ++end.answers;
+    if (fd_in == nullptr) ++end.answers;
   }
   if (fd_in != nullptr) fd_in->before_blocking(nullptr);
   flush();
@@ -683,6 +703,20 @@ void check_json_depth(std::string_view text) {
     throw InputError(ErrorCode::too_large, "JSON nested deeper than " + std::to_string(max_json_depth) + " levels");
 }
 
+json parse_json_text(std::string_view text) {
+  check_json_depth(text);
+  // nlohmann's lexer takes a NUL byte for the end of the input and would
+  // answer the JSON before it: the text is one JSON value, NUL is not JSON.
+  if (std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw InputError(ErrorCode::parse, "malformed JSON: a NUL byte at byte " + std::to_string(nul + 1) +
+                                           " (JSON text has no NUL outside a string's \\u0000 escape)");
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e999
+    throw InputError(ErrorCode::parse, "malformed JSON: " + parse_error_message(e));
+  }
+}
+
 StreamEnd run_oracle(std::istream& in, std::ostream& out) {
   return run_stream(in, out, [] { return std::string("the output stream failed"); });
 }
@@ -700,7 +734,7 @@ StreamEnd run_oracle_fd(int in_fd, int out_fd) {
         std::string text = std::generic_category().message(err);
         return err == EPIPE ? text + " (the reader closed the pipe)" : text;
       },
-      &in_buf);
+      &in_buf, &out_buf);
 }
 
 std::string read_all_fd(int fd) {

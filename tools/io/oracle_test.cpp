@@ -88,6 +88,25 @@ TEST(Motion, ZeroRotationIsTheIdentity) {
   EXPECT_EQ(a["sQ"], "1/4");
 }
 
+// Issue 20 item 6: every op reads "backend" the same way, ops included.
+TEST(Ops, EveryOpRefusesABadBackend) {
+  for (const std::string& op : io::op_names())
+    for (const json& backend : {json("FAST"), json(nullptr), json(1), json("double")}) {
+      json query = {{"op", op}, {"backend", backend}};
+      EXPECT_NE(expect_error(ask(query), "parse").find("\"backend\""), std::string::npos) << op << " with " << backend.dump();
+    }
+  EXPECT_FALSE(ask(json{{"op", "ops"}, {"backend", "mpq"}}).contains("error"));
+}
+
+// Issue 20 item 4: a NUL byte does not end the line's JSON.
+TEST(Lines, ANulByteIsMalformedJson) {
+  const std::string line("{\"op\":\"ops\"}\0garbage", 20);
+  EXPECT_NE(expect_error(ask(line), "parse").find("NUL byte at byte 13"), std::string::npos);
+  EXPECT_EQ(code_of(ask(std::string("{\"op\":\"ops\"}\0", 13))), "parse");
+  EXPECT_EQ(code_of(ask(std::string("\0", 1))), "parse");
+  EXPECT_FALSE(ask(R"({"op":"ops","id":"a\u0000b"})").contains("error"));  // the escape is JSON
+}
+
 TEST(Motion, CppBackendGivesTheSameAnswer) {
   json query = triangle_query("motion");
   json mpq = ask(query);
@@ -718,6 +737,42 @@ TEST(StreamFd, GoneReaderIsAWriteErrorWhenSigpipeIsIgnored) {
   ::sigaction(SIGPIPE, &old, nullptr);
   EXPECT_EQ(end.kind, io::StreamEnd::Kind::write_error);
   EXPECT_NE(end.message.find("Broken pipe"), std::string::npos) << end.message;
+}
+
+// Issue 20 item 5: stdin a file never blocks, so the answers go out in 64 KiB
+// blocks, not one flush per answer; when the reader goes after 100000 bytes
+// the answers counted are those write(2) took whole, not the ones flushed.
+TEST(StreamFd, WriteErrorCountsTheAnswersTheReaderGotWhole) {
+  struct sigaction ignore {}, old {};
+  ignore.sa_handler = SIG_IGN;
+  ASSERT_EQ(::sigaction(SIGPIPE, &ignore, &old), 0);
+  std::string input;
+  for (int n = 1; n <= 30000; ++n) input += R"({"op":"ops","id":)" + std::to_string(n) + "}\n";
+  int in = file_with(input);
+  Pipe out;
+  std::string got;
+  std::thread reader([&] {
+    char data[4096];
+    while (got.size() < 100000) {
+      ssize_t n = ::read(out.fd[0], data, std::min<std::size_t>(sizeof data, 100000 - got.size()));
+      if (n <= 0) break;
+      got.append(data, static_cast<std::size_t>(n));
+    }
+    out.close_read();
+  });
+  io::StreamEnd end = io::run_oracle_fd(in, out.fd[1]);
+  reader.join();
+  ::close(in);
+  ::sigaction(SIGPIPE, &old, nullptr);
+  const auto whole = static_cast<std::size_t>(std::count(got.begin(), got.end(), '\n'));
+  const std::size_t answer_bytes = got.find('\n') + 1;
+  ASSERT_EQ(end.kind, io::StreamEnd::Kind::write_error);
+  EXPECT_GT(whole, 100u);
+  EXPECT_GE(end.answers, whole);                                 // every answer the reader got
+  EXPECT_LE(end.answers, whole + (1 << 16) / answer_bytes + 2);  // and at most a pipe buffer more
+  EXPECT_NE(end.message.find("cannot write the answer to line " + std::to_string(end.answers + 1) + ": Broken pipe"),
+            std::string::npos)
+      << end.message;
 }
 
 // A non-blocking stdout whose reader is slow: write(2) says EAGAIN; the

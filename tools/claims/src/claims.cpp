@@ -85,6 +85,34 @@ Outcome run_case(const Claim& claim, Source& src, json* query_out) {
   return claim.check(q);
 }
 
+Recheck recheck_failure(const Claim& claim, const json& input, bool nondegenerate) {
+  Recheck r;
+  try {
+    r.outcome = claim.check(input);
+  } catch (const std::exception& e) {
+    r.problem = std::string("its check throws: ") + e.what();
+    return r;
+  }
+  if (!r.outcome.hypothesis) r.problem = "its input does not meet the hypothesis";
+  else if (r.outcome.holds) r.problem = "the claim holds on its input (witness " + r.outcome.witness.dump().substr(0, 200) + ")";
+  else if (nondegenerate && !r.outcome.degeneracies.empty())
+    r.problem = "it is recorded as non-degenerate but has the degeneracies " + json(r.outcome.degeneracies).dump();
+  return r;
+}
+
+Recheck recheck_choices(const Claim& claim, const std::vector<std::uint64_t>& choices, bool nondegenerate,
+                        json* query_out) {
+  json query;
+  try {
+    ReplaySource src(choices);
+    query = claim.generate(src);
+  } catch (const std::exception& e) {
+    return {{}, std::string("its choices generate no query (the generator throws: ") + e.what() + ")"};
+  }
+  if (query_out) *query_out = query;
+  return recheck_failure(claim, query, nondegenerate);
+}
+
 void Tally::add(const Outcome& o) {
   ++cases;
   if (!o.hypothesis) return;

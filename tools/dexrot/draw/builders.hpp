@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 namespace dexrot::tool::drawing {
 
 using nlohmann::json;
@@ -28,5 +30,10 @@ Picture draw_force_closure(const json& q);
 Picture draw_gait(const json& q, const json& answer);
 /// robust: the survival sets W on the middle edges (ops_robust.cpp).
 Picture draw_robust(const json& q, const json& answer);
+
+/// A corpus entry whose failure is that the oracle refuses its input (with
+/// `code` and `message`): the polygon, the contacts, G and M, and the refusal
+/// (ops_refused.cpp). Throws what reading the polygon throws.
+Picture draw_refused(const json& q, const std::string& code, const std::string& message);
 
 }  // namespace dexrot::tool::drawing

@@ -100,6 +100,26 @@ const Claim* find_claim(const std::string& id, const std::string& reading);
 /// or PreconditionError from a generated query is a generator bug and is rethrown.
 Outcome run_case(const Claim& claim, Source& src, json* query_out = nullptr);
 
+/// A recorded failure checked again: the claim's check run on its input.
+struct Recheck {
+  Outcome outcome;      ///< what the check gave (empty when it threw)
+  std::string problem;  ///< "" when the input shows the failure; else why it does not
+  bool fails() const { return problem.empty(); }
+};
+
+/// Runs the claim's check on `input` (a corpus entry's "input", or the query
+/// a shard's recorded choices generate) and says whether it shows a failure:
+/// the hypothesis met and the conclusion false (and, with `nondegenerate`, no
+/// degeneracy). Never throws: a check that throws is a problem. The one
+/// re-check of recorded failures: corpus_replay_test and `dexrot merge`
+/// (which must not believe a shard's word for a failure) both call it.
+Recheck recheck_failure(const Claim& claim, const json& input, bool nondegenerate = false);
+
+/// The query the recorded `choices` generate for `claim` (ReplaySource), and
+/// recheck_failure on it. Never throws (a generator that throws is a problem).
+Recheck recheck_choices(const Claim& claim, const std::vector<std::uint64_t>& choices, bool nondegenerate = false,
+                        json* query_out = nullptr);
+
 /// Aggregate over many cases of one claim.
 struct Tally {
   std::size_t cases = 0, hypothesis = 0, failures = 0;

@@ -77,6 +77,13 @@ std::size_t json_nesting_depth(std::string_view text);
 /// max_json_depth (the oracle's check and message; `dexrot draw` applies it too).
 void check_json_depth(std::string_view text);
 
+/// `text` as one JSON value, with the oracle's checks and messages: too_large
+/// when nested deeper than max_json_depth; parse for a NUL byte (nlohmann
+/// would stop at it and parse the text before it) or malformed JSON. The
+/// reader of every untrusted JSON text: oracle lines, `dexrot draw` files,
+/// `dexrot merge` shard reports.
+nlohmann::json parse_json_text(std::string_view text);
+
 /// The JSON text of the top-level member `key` of the object `object_text`
 /// (valid JSON), without the whitespace between its tokens: what answer_line
 /// echoes for "id". The last one when the key repeats; nullopt when absent.
