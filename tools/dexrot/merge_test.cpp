@@ -82,7 +82,8 @@ MergeRun merge(const std::vector<fs::path>& files, bool corpus) {
   std::cerr.rdbuf(cerr_buf);
   run.err += cerr_text.str();
   if (run.code != 2 && fs::exists(out / "report" / "report.json")) {
-    for (const auto& c : read_json(out / "report" / "report.json").at("claims"))
+    const json report = read_json(out / "report" / "report.json");
+    for (const auto& c : report.at("claims"))
       run.verdicts[c.at("claim").get<std::string>() + " [" + c.at("reading").get<std::string>() + "]"] =
           c.at("result").get<std::string>();
   }
