@@ -98,7 +98,7 @@ struct StreamEnd {
   };
   Kind kind = Kind::eof;
   std::string message;      ///< what failed, for one line on stderr ("" at eof)
-  std::size_t answers = 0;  ///< answer lines written (and flushed)
+  std::size_t answers = 0;  ///< answer lines written whole (run_oracle: and flushed)
   bool ok() const { return kind == Kind::eof; }
 };
 
@@ -115,7 +115,8 @@ StreamEnd run_oracle(std::istream& in, std::ostream& out);
 /// poll(2), so no answer is dropped. Answers are flushed only when no further
 /// input is waiting (before a read(2) that poll(2) says would block) and at the
 /// end, so an interactive caller gets each answer at once; after a write error
-/// StreamEnd::answers counts the answers flushed before it. An I/O error (closed descriptor, directory,
+/// StreamEnd::answers counts the answers write(2) took whole before it (by
+/// bytes, however many were buffered: a file on stdin never blocks). An I/O error (closed descriptor, directory,
 /// disk full, EPIPE when SIGPIPE is ignored, ...) ends the run, its errno text
 /// in the message. With SIGPIPE at its default, a closed reader kills the
 /// process (quietly) on the next write.
