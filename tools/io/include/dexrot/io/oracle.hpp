@@ -77,6 +77,13 @@ std::size_t json_nesting_depth(std::string_view text);
 /// max_json_depth (the oracle's check and message; `dexrot draw` applies it too).
 void check_json_depth(std::string_view text);
 
+/// `text` as one JSON value, with the oracle's checks and messages: too_large
+/// when nested deeper than max_json_depth; parse for a NUL byte (nlohmann
+/// would stop at it and parse the text before it) or malformed JSON. The
+/// reader of every untrusted JSON text: oracle lines, `dexrot draw` files,
+/// `dexrot merge` shard reports.
+nlohmann::json parse_json_text(std::string_view text);
+
 /// The JSON text of the top-level member `key` of the object `object_text`
 /// (valid JSON), without the whitespace between its tokens: what answer_line
 /// echoes for "id". The last one when the key repeats; nullopt when absent.
@@ -91,7 +98,7 @@ struct StreamEnd {
   };
   Kind kind = Kind::eof;
   std::string message;      ///< what failed, for one line on stderr ("" at eof)
-  std::size_t answers = 0;  ///< answer lines written (and flushed)
+  std::size_t answers = 0;  ///< answer lines written whole (run_oracle: and flushed)
   bool ok() const { return kind == Kind::eof; }
 };
 
@@ -108,7 +115,8 @@ StreamEnd run_oracle(std::istream& in, std::ostream& out);
 /// poll(2), so no answer is dropped. Answers are flushed only when no further
 /// input is waiting (before a read(2) that poll(2) says would block) and at the
 /// end, so an interactive caller gets each answer at once; after a write error
-/// StreamEnd::answers counts the answers flushed before it. An I/O error (closed descriptor, directory,
+/// StreamEnd::answers counts the answers write(2) took whole before it (by
+/// bytes, however many were buffered: a file on stdin never blocks). An I/O error (closed descriptor, directory,
 /// disk full, EPIPE when SIGPIPE is ignored, ...) ends the run, its errno text
 /// in the message. With SIGPIPE at its default, a closed reader kills the
 /// process (quietly) on the next write.
