@@ -1,5 +1,5 @@
 // side_by_side - each op of the oracle's hot path on every number type, in
-// one Google Benchmark run (README.md, "Speed"): motion (Lemma 1: polygon and
+// one Google Benchmark run (bench/README.md, "Speed"): motion (Lemma 1: polygon and
 // grip validation, the pose at t, G, X, sP, sQ), track (motion plus Lemma 2's
 // tracking state) and orientation (ordinary and degenerate inputs) on
 // mpq_rational, cpp_rational, SmallRational (the oracle's default), CGAL's

@@ -21,7 +21,9 @@
 #                                            (then run and merge)
 #   tools/fuzz.sh smoke [SECONDS]            build, then run every harness SECONDS (default 5)
 #                                            on a copy of its committed corpus; fails on any
-#                                            crash, hang, leak or sanitizer report (CI)
+#                                            crash, hang, leak or sanitizer report (CI);
+#                                            DEXROT_FUZZ_SMOKE_HARNESSES="H1 H2" builds and
+#                                            runs only those
 #   tools/fuzz.sh stats                      exec/s and coverage of the last runs (logs)
 #
 # Extra libFuzzer flags: DEXROT_FUZZ_FLAGS="-only_ascii=1 ...". Another build
@@ -65,6 +67,19 @@ build() {
     cmake --build --preset fuzz --target dexrot_fuzzers
   else
     cmake --build "$BUILD" --target dexrot_fuzzers
+  fi
+}
+
+# build_only H...: only these harnesses' targets (a shorter build than `build`).
+build_only() {
+  command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
+  local targets=()
+  for h in "$@"; do targets+=("fuzz_$h"); done
+  if [ "$BUILD" = "$ROOT/build/fuzz" ]; then
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz --target "${targets[@]}"
+  else
+    cmake --build "$BUILD" --target "${targets[@]}"
   fi
 }
 
@@ -151,11 +166,13 @@ minimize() {
 }
 
 smoke() {
-  local secs=${1:-5} failed=() tmp
-  build
+  local secs=${1:-5} failed=() tmp list
+  list=${DEXROT_FUZZ_SMOKE_HARNESSES:-$(harnesses)}
+  for h in $list; do known "$h"; done
+  if [ -n "${DEXROT_FUZZ_SMOKE_HARNESSES:-}" ]; then build_only $list; else build; fi
   tmp=$(mktemp -d)
   mkdir -p "$LOGS"
-  for h in $(harnesses); do
+  for h in $list; do
     mkdir -p "$tmp/$h" "$CRASHES/$h"
     [ -d "$ROOT/corpus/fuzz/$h" ] && cp -r "$ROOT/corpus/fuzz/$h/." "$tmp/$h/"
     local -a flags
@@ -179,7 +196,7 @@ smoke() {
 }
 
 cmd=${1:-}
-[ -n "$cmd" ] || { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ -n "$cmd" ] || { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 shift
 case "$cmd" in
   build) build ;;

@@ -4,7 +4,11 @@
 # Needs root or sudo when a package is missing (and git to clone the repository).
 # On a bare Debian bookworm: about 180 MB to download, 1 GB of disk, then about
 # 5 minutes to build on 2 cores. apt/dpkg output goes to $DEXROT_SETUP_LOG
-# (default ${TMPDIR:-/tmp}/dexrot-setup.log); its tail is printed on failure.
+# (default: a new file ${TMPDIR:-/tmp}/dexrot-setup.XXXXXX.log of this user,
+# made by mktemp); its tail is printed on failure, and while apt installs a
+# progress line every 15 s counts the packages unpacked and set up.
+# DEXROT_SETUP_CALLER names the command the user ran (tools/verify.sh and
+# tools/test.sh set it) in the message that asks to run it again.
 # For tests: DEXROT_SETUP_UID fakes the user id, DEXROT_SETUP_EXTRA_PACKAGES
 # adds packages to the list (ctest setup_messages, setup_sudo).
 set -euo pipefail
@@ -20,7 +24,9 @@ packages=(
   libbenchmark-dev                # benchmarks
   clang libclang-rt-14-dev        # libFuzzer and its sanitizer runtimes
   pybind11-dev python3-dev python3-pytest  # the Python module dexrot and its tests
+  python3-venv python3-setuptools python3-wheel  # pip install ./tools/python (ctest python_pip_install)
 )
+caller=${DEXROT_SETUP_CALLER:-tools/setup.sh}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -44,7 +50,7 @@ if [ "$uid" -ne 0 ]; then
   if ! command -v sudo >/dev/null 2>&1; then
     cat >&2 <<EOT
 setup: installing them needs root, and this user (uid $uid) is not root and has no sudo.
-setup: do one of these, then run tools/setup.sh again:
+setup: do one of these, then run $caller again:
   - as root:  apt-get install --no-install-recommends ${missing[*]}
               (or run tools/setup.sh itself as root: su -c tools/setup.sh)
   - as root, once: apt-get install sudo && usermod -aG sudo $(id -un 2>/dev/null || echo USER)
@@ -62,8 +68,14 @@ if ! command -v apt-get >/dev/null 2>&1; then
   exit 1
 fi
 
-log=${DEXROT_SETUP_LOG:-${TMPDIR:-/tmp}/dexrot-setup.log}
-: >"$log" || { echo "setup: cannot write the log $log (set DEXROT_SETUP_LOG)" >&2; exit 1; }
+# A log of this run's own (a fixed name in /tmp would belong to whoever ran setup first).
+if [ -n "${DEXROT_SETUP_LOG:-}" ]; then
+  log=$DEXROT_SETUP_LOG
+  : >"$log" || { echo "setup: cannot write the log $log (set DEXROT_SETUP_LOG to another file)" >&2; exit 1; }
+else
+  log=$(mktemp "${TMPDIR:-/tmp}/dexrot-setup.XXXXXX.log") ||
+    { echo "setup: cannot create a log in ${TMPDIR:-/tmp} (set DEXROT_SETUP_LOG or TMPDIR)" >&2; exit 1; }
+fi
 failed() {
   echo "setup: $1 failed; the last lines of $log:" >&2
   tail -n 25 "$log" >&2
@@ -73,12 +85,28 @@ echo "setup: apt and dpkg output goes to $log"
 echo "setup: refreshing the package lists (apt-get update)"
 "${as_root[@]}" apt-get update >>"$log" 2>&1 </dev/null || failed "apt-get update"
 # What it costs, before installing: apt's own figures for exactly these packages.
-sizes=$(LC_ALL=C apt-get install --print-uris -y --no-install-recommends "${missing[@]}" 2>>"$log" |
-        sed -n -e 's/^Need to get \(.*\) of archives\./\1 to download/p' \
-               -e 's/^After this operation, \(.*\) of additional disk space will be used\./\1 of disk/p') || true
+plan=$(LC_ALL=C apt-get install --print-uris -y --no-install-recommends "${missing[@]}" 2>>"$log") || true
+sizes=$(sed -n -e 's/^Need to get \(.*\) of archives\./\1 to download/p' \
+               -e 's/^After this operation, \(.*\) of additional disk space will be used\./\1 of disk/p' <<<"$plan")
 sizes=${sizes//$'\n'/, }
+total=$(sed -n 's/^[0-9]* upgraded, \([0-9]*\) newly installed.*/\1/p' <<<"$plan")
 echo "setup: installing ${#missing[@]} packages: ${sizes:-about 180 MB to download, 1 GB of disk on a bare system}" \
      "(then about 5 min to build on 2 cores)"
-"${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1 </dev/null ||
-  failed "apt-get install"
+# apt is silent for minutes on a bare system: a progress line every 15 s,
+# counted from its log (its own lines stay in the log).
+"${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1 </dev/null &
+apt_pid=$!
+started=$SECONDS
+while kill -0 "$apt_pid" 2>/dev/null; do
+  for _ in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15; do
+    sleep 1
+    kill -0 "$apt_pid" 2>/dev/null || break 2
+  done
+  fetched=$(grep -c '^Get:' "$log" || true)
+  unpacked=$(grep -c '^Unpacking ' "$log" || true)
+  set_up=$(grep -c '^Setting up ' "$log" || true)
+  echo "setup: apt-get install is working ($((SECONDS - started)) s): $fetched downloaded," \
+       "$unpacked unpacked, $set_up set up${total:+ of $total packages}"
+done
+wait "$apt_pid" || failed "apt-get install"
 echo "setup: installed ${missing[*]}"

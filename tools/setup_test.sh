@@ -39,8 +39,11 @@ if [ "$mode" = messages ]; then
       grep -qF -- "$text" "$w/err" || fail "$*: no '$text' in the message"
     done
     ! grep -q "command not found" "$w/err" || fail "$*: 'command not found'"
+    grep -qF -- "then run ${caller:-tools/setup.sh} again" "$w/err" || fail "$*: the message does not name ${caller:-tools/setup.sh}"
   }
   check "${bare[@]}" DEXROT_SETUP_UID=1000 bash "$setup"
+  # Run through tools/verify.sh, the message names that command (issue 21).
+  caller="tools/verify.sh --only L3" check "${bare[@]}" DEXROT_SETUP_UID=1000 DEXROT_SETUP_CALLER="tools/verify.sh --only L3" bash "$setup"
   if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null && setpriv --reuid=65534 --regid=65534 --clear-groups true 2>/dev/null &&
      setpriv --reuid=65534 --regid=65534 --clear-groups test -r "$setup"; then
     chmod 777 "$w"
@@ -63,12 +66,14 @@ echo "apt-get \$* | DEBIAN_FRONTEND=\${DEBIAN_FRONTEND:-unset}" >>"$w/apt.calls"
 case " \$* " in
   *" --print-uris "*)
     echo "Reading package lists..."
+    echo "0 upgraded, 1 newly installed, 0 to remove and 0 not upgraded."
     echo "Need to get 181 MB of archives."
     echo "After this operation, 1,024 MB of additional disk space will be used."
     echo "'http://deb.debian.org/debian/pool/main/x/x.deb' x.deb 1 MD5Sum:0" ;;
   *" install "*)
     for i in \$(seq 1 300); do echo "Unpacking fake-package-\$i (noise line) ..."; done
     echo "debconf: unable to initialize frontend: Dialog" >&2
+    [ ! -e "$w/slow" ] || sleep 17
     [ ! -e "$w/fail" ] || { echo "E: fake failure of the install"; exit 100; } ;;
   *) echo "Hit:1 http://deb.debian.org/debian bookworm InRelease (noise line)" ;;
 esac
@@ -91,6 +96,21 @@ grep -qF "$w/log" "$w/out" || fail "the log's place is not said"
   fail "the figures come after the install"
 ! grep -q "noise line\|debconf" "$w/out" "$w/err" || fail "apt's noise reached the terminal"
 [ "$(grep -c "noise line" "$w/log")" -eq 301 ] || fail "the noise is not in the log"
+# Without DEXROT_SETUP_LOG the log is a new file of this user's (mktemp), named in the output.
+mkdir -p "$w/tmp"
+env -u DEBIAN_FRONTEND -u DEXROT_SETUP_LOG PATH="$w/fake:$PATH" TMPDIR="$w/tmp" DEXROT_SETUP_UID=1000 \
+  DEXROT_SETUP_EXTRA_PACKAGES=$missing bash "$setup" >"$w/out" 2>"$w/err" || fail "default log: exit code $?"
+default_log=$(ls "$w"/tmp/dexrot-setup.*.log 2>/dev/null | head -1)
+[ -n "$default_log" ] && [ -O "$default_log" ] && grep -qF "$default_log" "$w/out" ||
+  fail "default log: no new dexrot-setup.*.log in TMPDIR named in the output"
+# A slow install: a progress line counted from the log, none of apt's own lines.
+touch "$w/slow"
+run; rc=$?
+rm -f "$w/slow"
+[ $rc -eq 0 ] || fail "slow install: exit code $rc, want 0"
+grep -q "^setup: apt-get install is working ([0-9]* s): 0 downloaded, 300 unpacked, 0 set up of 1 packages$" "$w/out" ||
+  fail "slow install: no progress line"
+! grep -q "noise line" "$w/out" "$w/err" || fail "slow install: apt's noise reached the terminal"
 # A failing install: exit code 1, the log's tail on stderr.
 touch "$w/fail"
 run; rc=$?

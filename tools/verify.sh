@@ -3,7 +3,7 @@
 # Extra arguments go to `dexrot verify` (e.g. --cases 5000, --seed 7, -j 4, --shard 2/8).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh
+DEXROT_SETUP_CALLER="tools/verify.sh${*:+ $*}" tools/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target dexrot
 exec build/release/tools/dexrot verify "$@"

@@ -11,4 +11,10 @@ foreach(name events_test regions_test survival_test friction_test small_rational
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)
+  # Typed tests get ctest's short names, Suite.Test<mpq> (test_support.hpp's
+  # FieldNames; cmake/ShortTypedTestNames.cmake says why): after the discovery.
+  add_custom_command(TARGET dexrot_${name} POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} "-DCTEST_FILE=${CMAKE_CURRENT_BINARY_DIR}/dexrot_${name}[1]_tests.cmake"
+                             -P ${PROJECT_SOURCE_DIR}/cmake/ShortTypedTestNames.cmake
+                     VERBATIM)
 endforeach()

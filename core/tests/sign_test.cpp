@@ -4,6 +4,7 @@
 
 #include "dexrot/field.hpp"
 #include "dexrot/small_rational.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ TEST(Sign, NumbersOppositeAndProduct) {
 template <class FT>
 class SignOf : public ::testing::Test {};
 using Fields = ::testing::Types<Rational, CppRational, SmallRational>;
-TYPED_TEST_SUITE(SignOf, Fields);
+TYPED_TEST_SUITE(SignOf, Fields, test::FieldNames);
 
 TYPED_TEST(SignOf, SignOfAndCompareFollowTheOrder) {
   using FT = TypeParam;

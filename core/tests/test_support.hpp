@@ -12,6 +12,10 @@
 #include <utility>
 #include <vector>
 
+namespace dexrot {
+class SmallRational;
+}
+
 namespace dexrot::test {
 
 template <class FT>
@@ -31,11 +35,16 @@ ConvexPolygon<FT> poly(std::initializer_list<std::pair<long long, long long>> vs
 
 using Fields = ::testing::Types<Rational, CppRational>;
 
-/// gtest names the typed instantiations "mpq" and "cpp".
+/// gtest names the typed instantiations "mpq", "cpp" and "fast" (SmallRational);
+/// cmake/ShortTypedTestNames.cmake turns them into ctest's short names,
+/// e.g. RegionsTest.Worked<mpq>.
 struct FieldNames {
   template <class T>
   static std::string GetName(int) {
-    return std::is_same_v<T, Rational> ? "mpq" : "cpp";
+    if constexpr (std::is_same_v<T, Rational>) return "mpq";
+    else if constexpr (std::is_same_v<T, CppRational>) return "cpp";
+    else if constexpr (std::is_same_v<T, SmallRational>) return "fast";
+    else static_assert(!sizeof(T), "FieldNames: name this field type");
   }
 };
 

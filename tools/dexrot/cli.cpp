@@ -96,6 +96,7 @@ Command parse_command_line(const std::vector<std::string>& args, const char* env
   verify->add_option("--only", vo.only, "only claims whose label contains this text, e.g. 'L1.printed_u'");
   bool quiet = false;
   verify->add_flag("-q,--quiet", quiet, "no progress on stderr");
+  verify->add_flag("--markdown", vo.markdown, "print report.md's full markdown tables instead of the compact ones");
   verify->add_option("-j,--jobs", vo.jobs,
                      "threads, 1 to " + std::to_string(max_jobs) +
                          " (default: every core); the table, report and corpus are the same whatever it is")
@@ -123,6 +124,7 @@ Command parse_command_line(const std::vector<std::string>& args, const char* env
       ->transform(plain_decimal_validator(1, max_jobs));
   bool merge_quiet = false;
   merge->add_flag("-q,--quiet", merge_quiet, "no progress on stderr");
+  merge->add_flag("--markdown", mo.markdown, "print report.md's full markdown tables instead of the compact ones");
 
   auto* list = app.add_subcommand("claims", "List the claims with their readings and statements.");
 

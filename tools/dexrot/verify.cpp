@@ -390,9 +390,85 @@ struct Finish {
   std::string report_dir, corpus_dir;
   unsigned jobs = 1;
   bool progress = true;
+  bool markdown = false;  ///< print the full markdown tables instead of the compact ones
   const char* who = "dexrot verify";
   json timing;  ///< what timing.json says besides the readings
 };
+
+/// Where a failing reading's counterexample is, for the table: the file this
+/// run wrote, else the committed corpus entry (corpus/counterexamples, from
+/// the current directory, as tools/verify.sh runs), else how to write one.
+std::string counterexample_text(const Row& r) {
+  if (!r.counterexample.empty())
+    return r.counterexample + (r.nondegenerate.empty() ? "" : "; non-degenerate: " + r.nondegenerate);
+  if (!r.part.tally.failures) return "-";
+  const auto committed = std::filesystem::path("corpus/counterexamples") / r.claim->id / (slug(r.claim->reading) + ".json");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(committed, ec))
+    return "committed: " + committed.string() + " (seed 1, 2000 cases; `--write-corpus DIR` writes this run's)";
+  return "not written (`--write-corpus DIR` writes it)";
+}
+
+/// `text` padded with spaces to `width` characters (ASCII).
+std::string padded(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text + ' ' : text + std::string(width - text.size(), ' ');
+}
+
+/// The terminal's tables (rows of at most about 100 characters): each claim's
+/// headline verdict, then every reading with its counts; the full tables
+/// (why, variants, sub-cases, counterexamples) are report.md's.
+std::string compact_tables(const std::vector<Row>& rows, const json& headline, const Finish& f) {
+  std::ostringstream os;
+  os << "dexrot verify: seed " << f.seed << ", " << f.cases << " cases per reading\n"
+     << (f.report_dir.empty() ? std::string("no report (--report '')")
+                              : "the full tables: " + (std::filesystem::path(f.report_dir) / "report.md").string() +
+                                    " (why each reading, variants, sub-cases, counterexamples)")
+     << "\n";
+  if (!headline.empty()) {
+    std::size_t w = 0;
+    for (const auto& h : headline) w = std::max(w, h.at("claim").get<std::string>().size());
+    os << "\nHeadline verdicts (the fairest reading of each claim):\n\n";
+    for (const auto& h : headline)
+      os << "  " << padded(h.at("claim").get<std::string>(), w + 1) << padded(h.at("reading").get<std::string>(), 22)
+         << h.at("verdict").get<std::string>() << "\n";
+  }
+  std::size_t w = 0;
+  for (const auto& r : rows) w = std::max(w, r.claim->label().size());
+  os << "\nEvery reading (verdict, cases that met the hypothesis / cases, failing cases, non-degenerate):\n\n";
+  for (const auto& r : rows) {
+    const claims::Tally& t = r.part.tally;
+    std::string counts = std::to_string(t.hypothesis) + "/" + std::to_string(t.cases);
+    os << "  " << padded(r.claim->label(), w + 1) << padded(r.verdict, 8) << padded(counts, 12);
+    if (t.failures) {
+      os << padded(std::to_string(t.failures) + " failing", 14);
+      if (r.claim->assesses_degeneracy)
+        os << (t.nondegenerate_failures ? std::to_string(t.nondegenerate_failures) + " non-degenerate" : "degenerate only");
+    }
+    os << (r.error.empty() ? "" : "  " + r.error.substr(0, 60)) << "\n";
+  }
+  bool any_failing = false;
+  for (const auto& r : rows) any_failing = any_failing || r.part.tally.failures;
+  if (any_failing)
+    os << "\nCounterexamples: " << (f.corpus_dir.empty() ? std::string("corpus/counterexamples") : f.corpus_dir)
+       << "/<claim>/<reading>.json" << (f.corpus_dir.empty() ? " (committed; --write-corpus DIR writes this run's)" : "")
+       << (f.report_dir.empty() ? "" : "; each one's file: " + (std::filesystem::path(f.report_dir) / "report.md").string())
+       << "\n";
+  return os.str();
+}
+
+/// The five readings that took longest (work seconds, summed over threads), for stderr.
+std::string slowest_readings(const std::vector<Row>& rows) {
+  std::vector<const Row*> order;
+  for (const auto& r : rows) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [](const Row* a, const Row* b) { return a->part.seconds > b->part.seconds; });
+  double total = 0;
+  for (const auto& r : rows) total += r.part.seconds;
+  std::string out = "slowest readings (work seconds over every thread; all " + std::to_string(rows.size()) +
+                    " readings: " + fixed(total, 1) + " s):";
+  for (std::size_t n = 0; n < std::min<std::size_t>(5, order.size()); ++n)
+    out += (n ? ", " : " ") + order[n]->claim->label() + " " + fixed(order[n]->part.seconds, 1) + " s";
+  return out + "\n";
+}
 
 /// From the rows (every case tallied): shrink and write the corpus, print the
 /// table, write report.md, report.json and timing.json. Returns the exit code.
@@ -483,9 +559,7 @@ int finish(std::vector<Row>& rows, const Finish& f) {
     md << "| " << r.claim->id << " | " << r.claim->reading << " | " << claims::expectation_name(r.claim->expected)
        << " | " << t.cases << " | " << t.hypothesis << " | **" << r.verdict << "**"
        << (t.failures ? " (" + std::to_string(t.failures) + " failing)" : "") << " | "
-       << nondegenerate_text(*r.claim, t) << " | " << tags << " | "
-       << (r.counterexample.empty() ? (t.failures ? "(not written)" : "-") : r.counterexample)
-       << (r.nondegenerate.empty() ? "" : "; non-degenerate: " + r.nondegenerate) << " |\n";
+       << nondegenerate_text(*r.claim, t) << " | " << tags << " | " << counterexample_text(r) << " |\n";
     report["claims"].push_back(
         {{"claim", r.claim->id},
          {"reading", r.claim->reading},
@@ -503,9 +577,13 @@ int finish(std::vector<Row>& rows, const Finish& f) {
     timing_readings.push_back({{"reading", r.claim->label()}, {"seconds", r.part.seconds}});
     if (r.verdict == "vacuous" || r.verdict == "error") exit_code = 1;
   }
-  if (!headline_json.empty())
-    std::cout << "Headline verdicts (the fairest reading of each claim):\n\n" << head.str() << "\nEvery reading:\n\n";
-  std::cout << md.str() << std::flush;
+  if (f.markdown) {
+    if (!headline_json.empty())
+      std::cout << "Headline verdicts (the fairest reading of each claim):\n\n" << head.str() << "\nEvery reading:\n\n";
+    std::cout << md.str() << std::flush;
+  } else {
+    std::cout << compact_tables(rows, headline_json, f) << std::flush;
+  }
   report["headline"] = headline_json;
   if (!f.report_dir.empty()) {
     // A picture of every counterexample written (dexrot draw).
@@ -537,11 +615,15 @@ int finish(std::vector<Row>& rows, const Finish& f) {
     const bool md_ok = write_file(dir / "report.md", report_md.str(), f.who);
     const bool json_ok = write_file(dir / "report.json", report.dump(2) + '\n', f.who);
     const bool timing_ok = write_file(dir / "timing.json", timing.dump(2) + '\n', f.who);
-    if (md_ok && json_ok && timing_ok)
-      std::cerr << "report written to " << f.report_dir << "/report.md and report.json (times: timing.json)\n";
+    if (md_ok && json_ok && timing_ok) {
+      const std::string d = dir.string();
+      std::cerr << "report written to " << d << "/report.md and " << d << "/report.json (times: " << d
+                << "/timing.json)\n";
+    }
     else
       write_failed = true;
   }
+  if (f.progress) std::cerr << slowest_readings(rows);
   if (write_failed) {
     std::cerr << f.who << ": some files could not be written (see above)\n";
     return 2;
@@ -691,7 +773,7 @@ int run_verify(const VerifyOptions& opts) {
 
   std::vector<Row> rows = make_rows(selected, std::move(parts));
   return finish(rows, {.seed = opts.seed, .cases = opts.cases, .report_dir = opts.report_dir, .corpus_dir = opts.corpus_dir,
-                       .jobs = jobs, .progress = opts.progress, .who = who,
+                       .jobs = jobs, .progress = opts.progress, .markdown = opts.markdown, .who = who,
                        .timing = {{"jobs", jobs}, {"case_seconds", case_seconds}}});
 }
 
@@ -824,7 +906,7 @@ int run_merge(const MergeOptions& opts) {
     shard_times.push_back({{"shard", shard_name(s)}, {"file", s.file}, {"wall_seconds", s.doc.value("wall_seconds", 0.0)}});
   const unsigned jobs = resolve_jobs(opts.jobs);
   return finish(rows, {.seed = seed, .cases = cases, .report_dir = opts.report_dir, .corpus_dir = opts.corpus_dir,
-                       .jobs = jobs, .progress = opts.progress, .who = who,
+                       .jobs = jobs, .progress = opts.progress, .markdown = opts.markdown, .who = who,
                        .timing = {{"jobs", jobs}, {"shards", shard_times}}});
 }
 

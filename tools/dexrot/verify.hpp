@@ -21,6 +21,7 @@ struct VerifyOptions {
   unsigned jobs = 0;           ///< threads; 0: std::thread::hardware_concurrency()
   std::size_t shard = 0;       ///< 1..shards with --shard K/N; 0: every case
   std::size_t shards = 1;      ///< N of --shard K/N
+  bool markdown = false;       ///< --markdown: print report.md's full tables, not the compact ones
   bool operator==(const VerifyOptions&) const = default;
 };
 
@@ -30,6 +31,7 @@ struct MergeOptions {
   std::string corpus_dir;
   bool progress = true;
   unsigned jobs = 0;
+  bool markdown = false;
   bool operator==(const MergeOptions&) const = default;
 };
 

@@ -1,6 +1,6 @@
 # dexrot_io: JSON conversions of exact values and the JSON Lines oracle
 # (SPEC 4). Shared by the CLI, the corpus tools, the fuzz harnesses and tests.
-add_library(dexrot_io STATIC json_io.cpp oracle.cpp ops_containing.cpp ops_blocking.cpp ops_gait.cpp ops_robust.cpp budget.cpp ops_friction.cpp)
+add_library(dexrot_io STATIC json_io.cpp oracle.cpp grip_query.cpp ops_containing.cpp ops_blocking.cpp ops_gait.cpp ops_robust.cpp budget.cpp ops_friction.cpp)
 add_library(dexrot::io ALIAS dexrot_io)
 target_include_directories(dexrot_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(dexrot_io PUBLIC dexrot::core nlohmann_json::nlohmann_json)
@@ -17,6 +17,10 @@ if(DEXROT_BUILD_TESTS)
   add_executable(oracle_test oracle_test.cpp)
   target_link_libraries(oracle_test PRIVATE dexrot::io_testing GTest::gtest_main)
   gtest_discover_tests(oracle_test DISCOVERY_TIMEOUT 60)
+  # The fast path of motion and track (grip_query.hpp) against the JSON path.
+  add_executable(grip_query_test grip_query_test.cpp)
+  target_link_libraries(grip_query_test PRIVATE dexrot::io_testing GTest::gtest_main)
+  gtest_discover_tests(grip_query_test DISCOVERY_TIMEOUT 60)
   # regions, reach, decide, gait, containing_triangles through the oracle.
   add_executable(ops_blocking_test ops_blocking_test.cpp)
   target_link_libraries(ops_blocking_test PRIVATE dexrot::io_testing GTest::gtest_main)

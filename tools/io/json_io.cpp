@@ -50,25 +50,6 @@ long long index_from_json(const json& value, std::string_view field) {
   throw_parse(field, "expected an edge index: a JSON integer such as 2; got " + describe_type(value));
 }
 
-bool same_json(const json& a, const json& b) {
-  if (a.type() != b.type()) return false;
-  switch (a.type()) {
-    case json::value_t::array: {
-      if (a.size() != b.size()) return false;
-      for (std::size_t n = 0; n < a.size(); ++n)
-        if (!same_json(a[n], b[n])) return false;
-      return true;
-    }
-    case json::value_t::object: {
-      if (a.size() != b.size()) return false;
-      for (auto x = a.begin(), y = b.begin(); x != a.end(); ++x, ++y)
-        if (x.key() != y.key() || !same_json(x.value(), y.value())) return false;
-      return true;
-    }
-    default: return a == b;  // same primitive type: nlohmann compares the values
-  }
-}
-
 void append_json_string(std::string& out, std::string_view text) {
   // Plain printable ASCII without '"' or '\\' is written as is; anything else
   // takes nlohmann's own escaping (the oracle's dump settings).

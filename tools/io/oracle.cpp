@@ -2,6 +2,7 @@
 // line/stream drivers. Protocol reference: tools/io/ORACLE.md.
 #include "dexrot/io/oracle.hpp"
 #include "dexrot/io/budget.hpp"
+#include "dexrot/io/grip_query.hpp"
 
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
@@ -82,24 +83,12 @@ json emit_fields(const json& query, Fields&& fields) {
 
 // ---- built-in ops ----
 
-/// Out fields of `motion` at one pose: u, R, G, X, sP, sQ.
-template <class FT, class Sink>
-void motion_fields(Sink& out, const CachedGrip<FT>& g, const Pose<FT>& pose, const Point2<FT>& G, const Point2<FT>& X) {
-  out.put("u", pose.u);
-  out.put("R", std::array<FT, 2>{pose.R.c, pose.R.s});
-  out.put("G", G);
-  out.put("X", X);
-  out.put("sP", g.grip.s_P(pose));
-  out.put("sQ", g.grip.s_Q(pose));
-}
-
-/// motion - in: polygon, i, j, P, Q, t.
+/// motion - in: polygon, i, j, P, Q, t (grip_query.hpp writes the fields).
 template <class FT>
 json motion_op(const json& query) {
   const CachedGrip<FT>& g = cached_grip<FT>(query);
-  Pose<FT> pose = g.grip.pose_at(rational_field<FT>(query, "t"));
-  Point2<FT> G = g.grip.grip_centre(pose), X = pose.to_plane(g.corner_body);  // X = Grip::corner(pose)
-  return emit_fields(query, [&](auto& out) { motion_fields(out, g, pose, G, X); });
+  FT t = rational_field<FT>(query, "t");
+  return emit_fields(query, [&](auto& out) { motion_answer(out, g, t); });
 }
 
 /// track - motion plus k; adds M, sM, D, h2 (Lemma 2).
@@ -108,15 +97,8 @@ json track_op(const json& query) {
   const CachedGrip<FT>& g = cached_grip<FT>(query);
   long long k = index_field(query, "k");
   check_tracking_edge(g.grip, k);
-  Pose<FT> pose = g.grip.pose_at(rational_field<FT>(query, "t"));
-  TrackingState<FT> st = tracking_state(g.grip, static_cast<std::size_t>(k), pose);
-  return emit_fields(query, [&](auto& out) {
-    motion_fields(out, g, pose, st.G, st.X);  // tracking_state's G and X are grip_centre and corner at the pose
-    out.put("M", st.M);
-    out.put("sM", st.s_M);
-    out.put("D", st.D);
-    out.put("h2", st.h2);
-  });
+  FT t = rational_field<FT>(query, "t");
+  return emit_fields(query, [&](auto& out) { track_answer(out, g, k, t); });
 }
 
 /// force_closure - in: contacts, polygon (needed by edge contacts). out:
@@ -660,6 +642,9 @@ json answer(const json& query) {
 
 std::string answer_line(std::string_view line) {
   try {
+    // motion and track of the plain shape without a JSON tree (grip_query.hpp); everything else below.
+    if (line.size() <= max_line_bytes)
+      if (std::optional<std::string> fast = grip_answer_line(line)) return std::move(*fast);
     TextAnswer a = answer_for_text(line);
     return dump_answer(a);
   } catch (...) {  // only if building the answer itself fails (e.g. out of memory)

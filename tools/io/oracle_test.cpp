@@ -905,15 +905,36 @@ TEST(GripCache, InterleavedRepeatsChangesAndErrorsGiveTheUncachedAnswers) {
   }).join();
 }
 
-TEST(GripCache, KeyIsStrict) {
-  EXPECT_TRUE(json(1) == json(1.0));  // why the cache does not use nlohmann's ==
-  EXPECT_FALSE(io::same_json(json(1), json(1.0)));
-  EXPECT_FALSE(io::same_json(json(1), json(-1)));
-  EXPECT_FALSE(io::same_json(json::parse("1"), json::parse("-1")));
-  EXPECT_FALSE(io::same_json(json::parse(R"([["1/3",1]])"), json::parse(R"([["1/3",1.0]])")));
-  EXPECT_FALSE(io::same_json(json::parse(R"(["1/3"])"), json::parse(R"(["2/6"])")));
-  EXPECT_FALSE(io::same_json(json::parse(R"({"a":1})"), json::parse(R"({"b":1})")));
-  EXPECT_TRUE(io::same_json(json::parse(R"([[0,"1/3"],{"a":[true,null]}])"), json::parse(R"([[0,"1/3"],{"a":[true,null]}])")));
+// The key is the grip's values: spellings of one value share the entry, and
+// a float never reads (nlohmann's 1 == 1.0 does not make a hit).
+TEST(GripCache, KeyIsTheValues) {
+  auto line = [](const std::string& P, const std::string& t) {
+    return R"({"op":"motion","polygon":[[0,0],[4,0],[1,3]],"i":2,"j":0,"P":)" + P + R"(,"Q":[1,0],"t":)" + t + "}";
+  };
+  struct Case {
+    std::string line, code;
+    std::size_t hits, misses;
+  };
+  const std::vector<Case> cases = {
+      {line(R"(["1/3",1])", R"("1/5")"), "", 0, 1},
+      {line(R"(["2/6","1"])", R"("1/5")"), "", 1, 0},           // the same values, spelt otherwise (fast path)
+      {line(R"(["1/3", 1.0])", R"("1/5")"), "parse", 0, 1},      // a float: no hit, the parse error
+      {line(R"(["1/3",1])", R"("1/5")"), "", 0, 1},              // rebuilt
+      {line(R"(["0.33333",1])", R"("1/5")"), "not_on_edge", 0, 1},  // another value (JSON path: a decimal)
+      {line(R"(["1/3",1])", R"("-2/5")"), "", 0, 1},
+      {line(R"(["+1/3","01"])", R"("1/5")"), "", 1, 0},          // the JSON path's spellings hit too
+  };
+  std::thread([&] {
+    io::GripCacheCounts& counts = io::grip_cache_counts<dexrot::SmallRational>();
+    for (const Case& c : cases) {
+      const io::GripCacheCounts before = counts;
+      const std::string got = io::answer_line(c.line);
+      EXPECT_EQ(got, fresh_answer(c.line)) << c.line;
+      EXPECT_EQ(code_of(json::parse(got)), c.code) << c.line << " -> " << got;
+      EXPECT_EQ(counts.hits - before.hits, c.hits) << c.line;
+      EXPECT_EQ(counts.misses - before.misses, c.misses) << c.line;
+    }
+  }).join();
 }
 
 /// Reads one line from `fd` within `timeout_ms` (the line without '\n'); nullopt on timeout or EOF.

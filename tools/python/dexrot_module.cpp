@@ -2,6 +2,7 @@
 // oracle in-process. query() hands a dict to the oracle's own handler
 // (io::answer, what answers each line of `dexrot oracle`); query_line() is
 // io::answer_line itself. Protocol: tools/io/ORACLE.md ("From Python").
+#include "dexrot/io/grip_query.hpp"
 #include "dexrot/io/oracle.hpp"
 
 #include "dexrot/field.hpp"
@@ -9,7 +10,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -132,8 +138,233 @@ json id_and_op(const py::object& q, const py::handle& fraction) {
   return out;
 }
 
+// ---- the fast path of motion and track (grip_query.hpp) ----
+
+/// fractions.Fraction, and how to make one from a numerator and a denominator
+/// already in lowest terms without its constructor's gcd: as Python 3.12's
+/// Fraction._from_coprime_ints does, a bare instance with its two slots set
+/// (when this Python's Fraction has those slots; else the constructor).
+struct FractionType {
+  py::object type;
+  bool slots = false;
+  py::str numerator_name{"_numerator"}, denominator_name{"_denominator"};
+
+  FractionType() : type(py::module_::import("fractions").attr("Fraction")) {
+    py::object names = py::getattr(type, "__slots__", py::tuple());
+    for (auto n : names)
+      if (py::str(n).cast<std::string>() == "_numerator") slots = true;
+  }
+  py::object make(py::object n, py::object d) const {
+    if (!slots) return type(n, d);
+    auto* t = reinterpret_cast<PyTypeObject*>(type.ptr());
+    py::object f = py::reinterpret_steal<py::object>(t->tp_alloc(t, 0));
+    if (!f) throw py::error_already_set();
+    if (PyObject_SetAttr(f.ptr(), numerator_name.ptr(), n.ptr()) < 0 ||
+        PyObject_SetAttr(f.ptr(), denominator_name.ptr(), d.ptr()) < 0)
+      throw py::error_already_set();
+    return f;
+  }
+};
+
+const FractionType& fraction_type() {
+  static const FractionType* f = new FractionType();  // never destroyed: Python may be gone at exit
+  return *f;
+}
+
+/// A Python int of 64 bits (not a bool); false otherwise.
+bool read_int64(py::handle v, long long& out) {
+  if (!PyLong_CheckExact(v.ptr())) return false;
+  int overflow = 0;
+  out = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+  if (out == -1 && PyErr_Occurred()) {
+    PyErr_Clear();
+    return false;
+  }
+  return overflow == 0;
+}
+
+/// A rational the plain way: a Fraction (exactly, with 64-bit parts), an int
+/// of 64 bits or a plain-shape string (io::is_plain_rational); false otherwise.
+bool read_rational(py::handle v, dexrot::SmallRational& out) {
+  using dexrot::SmallRational;
+  long long n = 0, d = 1;
+  if (read_int64(v, n)) {
+    out = SmallRational(n);
+    return true;
+  }
+  if (PyUnicode_CheckExact(v.ptr())) {
+    Py_ssize_t size = 0;
+    const char* text = PyUnicode_AsUTF8AndSize(v.ptr(), &size);
+    if (text == nullptr) {
+      PyErr_Clear();
+      return false;
+    }
+    std::string_view s(text, static_cast<std::size_t>(size));
+    if (!dexrot::io::is_plain_rational(s)) return false;
+    out = dexrot::parse_rational<SmallRational>(s);
+    return true;
+  }
+  if (Py_TYPE(v.ptr()) != reinterpret_cast<PyTypeObject*>(fraction_type().type.ptr())) return false;
+  py::object num = py::reinterpret_steal<py::object>(PyObject_GetAttrString(v.ptr(), "numerator"));
+  py::object den = py::reinterpret_steal<py::object>(PyObject_GetAttrString(v.ptr(), "denominator"));
+  if (!num || !den) {
+    PyErr_Clear();
+    return false;
+  }
+  if (!read_int64(num, n) || !read_int64(den, d) || d <= 0) return false;
+  out = SmallRational(n) / SmallRational(d);
+  return true;
+}
+
+/// A list or tuple of `n` items (n = 0: any length, at least one); false otherwise.
+bool read_sequence(py::handle v, std::size_t n, std::size_t& size) {
+  if (!PyList_CheckExact(v.ptr()) && !PyTuple_CheckExact(v.ptr())) return false;
+  size = static_cast<std::size_t>(PySequence_Fast_GET_SIZE(v.ptr()));
+  return n == 0 ? size >= 1 : size == n;
+}
+
+bool read_point(py::handle v, dexrot::Point2<dexrot::SmallRational>& p) {
+  std::size_t size = 0;
+  if (!read_sequence(v, 2, size)) return false;
+  PyObject** items = PySequence_Fast_ITEMS(v.ptr());
+  return read_rational(items[0], p.x) && read_rational(items[1], p.y);
+}
+
+bool read_polygon(py::handle v, std::vector<dexrot::Point2<dexrot::SmallRational>>& out) {
+  std::size_t size = 0;
+  if (!read_sequence(v, 0, size) || size > dexrot::io::max_polygon_vertices) return false;
+  out.resize(size);
+  PyObject** items = PySequence_Fast_ITEMS(v.ptr());
+  for (std::size_t a = 0; a < size; ++a)
+    if (!read_point(items[a], out[a])) return false;
+  return true;
+}
+
+/// A query dict of the plain shape (the Python twin of io::read_grip_line:
+/// keys op, id, polygon, i, j, P, Q, t and track's k, nothing else; id an int
+/// of 64 bits or a str); `id` gets the id object (empty without one).
+std::optional<dexrot::io::GripQuery<dexrot::SmallRational>> read_grip_dict(py::handle q, py::object& id) {
+  using dexrot::io::GripOp;
+  if (!PyDict_CheckExact(q.ptr())) return std::nullopt;
+  dexrot::io::GripQuery<dexrot::SmallRational> out;
+  PyObject *key = nullptr, *value = nullptr;
+  Py_ssize_t pos = 0;
+  unsigned seen = 0;
+  enum : unsigned { op = 1, polygon = 2, i = 4, j = 8, k = 16, P = 32, Q = 64, t = 128 };
+  while (PyDict_Next(q.ptr(), &pos, &key, &value)) {
+    if (!PyUnicode_CheckExact(key)) return std::nullopt;
+    Py_ssize_t size = 0;
+    const char* text = PyUnicode_AsUTF8AndSize(key, &size);
+    if (text == nullptr) {
+      PyErr_Clear();
+      return std::nullopt;
+    }
+    std::string_view name(text, static_cast<std::size_t>(size));
+    bool ok = false;
+    if (name == "op") {
+      seen |= op;
+      std::string_view o;
+      if (PyUnicode_CheckExact(value)) {
+        const char* v = PyUnicode_AsUTF8AndSize(value, &size);
+        if (v == nullptr) PyErr_Clear();
+        else o = std::string_view(v, static_cast<std::size_t>(size));
+      }
+      ok = o == "motion" || o == "track";
+      out.op = o == "track" ? GripOp::track : GripOp::motion;
+    } else if (name == "id") {
+      long long unused = 0;
+      ok = read_int64(value, unused);
+      if (!ok && PyUnicode_CheckExact(value)) {
+        ok = PyUnicode_AsUTF8AndSize(value, &size) != nullptr;  // a str JSON can carry
+        if (!ok) PyErr_Clear();
+      }
+      id = py::reinterpret_borrow<py::object>(value);
+    } else if (name == "polygon") {
+      seen |= polygon;
+      ok = read_polygon(value, out.polygon);
+    } else if (name == "i") {
+      seen |= i;
+      ok = read_int64(value, out.i);
+    } else if (name == "j") {
+      seen |= j;
+      ok = read_int64(value, out.j);
+    } else if (name == "k") {
+      seen |= k;
+      ok = read_int64(value, out.k);
+    } else if (name == "P") {
+      seen |= P;
+      ok = read_point(value, out.P);
+    } else if (name == "Q") {
+      seen |= Q;
+      ok = read_point(value, out.Q);
+    } else if (name == "t") {
+      seen |= t;
+      ok = read_rational(value, out.t);
+    }
+    if (!ok) return std::nullopt;  // another key (backend, budget, ...) or another shape: the JSON path
+  }
+  const unsigned want = op | polygon | i | j | P | Q | t | (out.op == GripOp::track ? k : 0u);
+  if (seen != want) return std::nullopt;
+  return out;
+}
+
+/// The out fields of a grip query as Python values, put into a dict in
+/// nlohmann's (sorted) key order, as to_python gives them.
+class DictFields {
+ public:
+  explicit DictFields(bool fractions) : fractions_(fractions) {}
+
+  void put(std::string_view key, const dexrot::SmallRational& x) { members_.emplace_back(key, value(x)); }
+  void put(std::string_view key, const dexrot::Point2<dexrot::SmallRational>& p) {
+    members_.emplace_back(key, pair(p.x, p.y));
+  }
+  void put(std::string_view key, const std::array<dexrot::SmallRational, 2>& a) {
+    members_.emplace_back(key, pair(a[0], a[1]));
+  }
+  void put_object(std::string_view key, py::object v) { members_.emplace_back(key, std::move(v)); }
+
+  py::dict dict() {
+    std::sort(members_.begin(), members_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    py::dict out;
+    for (auto& [key, v] : members_) out[py::str(key.data(), key.size())] = std::move(v);
+    return out;
+  }
+
+ private:
+  py::object value(const dexrot::SmallRational& x) const {
+    if (!fractions_) return py::str(x.text());
+    if (!x.is_small()) return fraction_type().type(py::str(x.text()));
+    return fraction_type().make(py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_num())),
+                                py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_den())));
+  }
+  py::object pair(const dexrot::SmallRational& a, const dexrot::SmallRational& b) const {
+    py::list out(2);
+    out[0] = value(a);
+    out[1] = value(b);
+    return out;
+  }
+
+  bool fractions_;
+  std::vector<std::pair<std::string_view, py::object>> members_;
+};
+
+/// The fast path's answer dict, or nullopt (the JSON path answers).
+std::optional<py::object> fast_query(const py::object& q, bool fractions) {
+  py::object id;
+  std::optional<dexrot::io::GripQuery<dexrot::SmallRational>> g = read_grip_dict(q, id);
+  if (!g) return std::nullopt;
+  DictFields fields(fractions);
+  if (!dexrot::io::answer_grip_query(*g, fields)) return std::nullopt;
+  if (id) fields.put_object("id", id);
+  fields.put_object("op", py::str(g->op == dexrot::io::GripOp::track ? "track" : "motion"));
+  return fields.dict();
+}
+
+// ---- query ----
+
 py::object query(const py::object& q, bool fractions) {
-  py::object fraction = py::module_::import("fractions").attr("Fraction");
+  if (std::optional<py::object> fast = fast_query(q, fractions)) return std::move(*fast);
+  py::object fraction = fraction_type().type;
   json answer;
   try {
     json in = to_json(q, fraction);
@@ -143,6 +374,13 @@ py::object query(const py::object& q, bool fractions) {
     answer = dexrot::io::error_answer(dexrot::io::code_name(e.code()), e.what(), id_and_op(q, fraction));
   }
   return to_python(answer, fractions ? fraction : py::none(), true);
+}
+
+/// query() of each item of a list (or any iterable), in order: a planner's batch.
+py::list query_many(const py::iterable& queries, bool fractions) {
+  py::list out;
+  for (py::handle q : queries) out.append(query(py::reinterpret_borrow<py::object>(q), fractions));
+  return out;
 }
 
 std::string query_line(const std::string& line) {
@@ -161,6 +399,8 @@ PYBIND11_MODULE(dexrot, m) {
         "Answers one query dict as one line of `dexrot oracle` would, as a dict (never raises for bad input:\n"
         "an error answer has \"error\": {\"code\": ..., \"message\": ...}). Rationals in the answer are\n"
         "strings \"p/q\"; with fractions=True, fractions.Fraction (surds, id, op and error stay as printed).");
+  m.def("query_many", &query_many, py::arg("queries"), py::kw_only(), py::arg("fractions") = false,
+        "[query(q, fractions=fractions) for q in queries], in one call: a planner's batch.");
   m.def("query_line", &query_line, py::arg("line"),
         "One JSON Lines query -> its answer line (no newline), byte for byte what `dexrot oracle` writes.");
   m.def("ops", [] { return dexrot::io::op_names(); }, "The sorted names of the oracle's ops.");

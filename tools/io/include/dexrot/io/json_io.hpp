@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <charconv>
 #include <optional>
 #include <utility>
 #include <boost/multiprecision/number.hpp>
@@ -58,11 +59,6 @@ bool has_field(const nlohmann::json& query, std::string_view name);
 /// range is the core's business (bad_index); integers beyond long long are
 /// reported as bad_index here.
 long long index_from_json(const nlohmann::json& value, std::string_view field);
-
-/// Strict equality of JSON values: same type (an integer never equals a float,
-/// a signed integer never an unsigned one, unlike nlohmann's ==) and same value,
-/// recursively. The grip cache's key comparison.
-bool same_json(const nlohmann::json& a, const nlohmann::json& b);
 
 /// Names for messages: "polygon[3]", "contacts[1].point".
 std::string element_path(std::string_view array_field, std::size_t index);
@@ -239,7 +235,10 @@ struct CachedGrip {
   Point2<FT> corner_body;
 };
 
-/// How often cached_grip<FT> reused its entry (hits) or built a grip (misses), this thread.
+/// How often the grip cache of FT (this thread) reused its entry (hits) or
+/// built a grip (misses: grips built, and grips the JSON path rejected; a
+/// query the fast path of grip_query.hpp gives up on is counted once, by the
+/// JSON path that answers it).
 struct GripCacheCounts {
   std::size_t hits = 0, misses = 0;
 };
@@ -249,36 +248,61 @@ GripCacheCounts& grip_cache_counts() {
   return counts;
 }
 
-/// grip_from_query, reused while consecutive queries (of one thread) repeat
-/// the fields polygon, i, j, P, Q exactly (same_json): the planner's loop over
-/// t. One entry per field type FT, so the backend is part of the key. A query
-/// that fails here caches nothing and throws what grip_from_query throws; a hit
-/// returns what grip_from_query would build, so no answer changes. The
-/// reference is valid until the thread's next call.
+/// The grip cache's one entry per thread and field type FT: the last grip
+/// built, keyed by its own values (polygon, i, j, P, Q). Shared by the JSON
+/// path (cached_grip(json)) and the fast path (grip_query.hpp).
+template <class FT>
+std::optional<CachedGrip<FT>>& grip_cache_entry() {
+  thread_local std::optional<CachedGrip<FT>> last;
+  return last;
+}
+
+/// True iff the entry holds the grip of exactly these values.
+template <class FT>
+bool grip_cache_holds(const std::vector<Point2<FT>>& polygon, long long i, long long j, const Point2<FT>& P,
+                      const Point2<FT>& Q) {
+  const std::optional<CachedGrip<FT>>& last = grip_cache_entry<FT>();
+  if (!last) return false;
+  const Grip<FT>& g = last->grip;
+  return static_cast<long long>(g.i()) == i && static_cast<long long>(g.j()) == j && g.P() == P && g.Q() == Q &&
+         g.polygon().vertices() == polygon;
+}
+
+/// grip_from_query, reused while consecutive queries (of one thread) give
+/// the fields polygon, i, j, P, Q the same values (ORACLE.md, "Repeated
+/// grips"): the planner's loop over t. One entry per field type FT, so the
+/// backend is part of the key. A query whose fields do not read cleanly, or
+/// whose grip fails, empties the entry and throws what grip_from_query throws
+/// (in its order of checks); a hit returns what grip_from_query would build,
+/// so no answer changes. The reference is valid until the thread's next call.
 template <class FT>
 const CachedGrip<FT>& cached_grip(const nlohmann::json& query) {
-  static constexpr std::array<std::string_view, 5> key_fields{"polygon", "i", "j", "P", "Q"};
-  struct Entry {
-    std::array<nlohmann::json, key_fields.size()> key;
-    std::optional<CachedGrip<FT>> value;
-  };
-  thread_local Entry last;
-  bool hit = last.value.has_value();
-  for (std::size_t n = 0; hit && n < key_fields.size(); ++n) {
-    auto it = query.find(key_fields[n]);
-    hit = it != query.end() && same_json(*it, last.key[n]);
-  }
-  if (hit) {
-    ++grip_cache_counts<FT>().hits;
-    return *last.value;
+  std::optional<CachedGrip<FT>>& last = grip_cache_entry<FT>();
+  if (last) {
+    bool hit = false;
+    try {  // the key's values; anything that does not read is a miss (grip_from_query below says why)
+      const nlohmann::json& poly = require_field(query, "polygon");
+      if (poly.is_array() && poly.size() == last->grip.polygon().size()) {
+        std::vector<Point2<FT>> vertices;
+        vertices.reserve(poly.size());
+        for (std::size_t a = 0; a < poly.size(); ++a) vertices.push_back(point_from_json<FT>(poly[a], "polygon"));
+        hit = grip_cache_holds<FT>(vertices, index_field(query, "i"), index_field(query, "j"), point_field<FT>(query, "P"),
+                                   point_field<FT>(query, "Q"));
+      }
+    } catch (const InputError&) {
+    } catch (const PreconditionError&) {
+    }
+    if (hit) {
+      ++grip_cache_counts<FT>().hits;
+      return *last;
+    }
   }
   ++grip_cache_counts<FT>().misses;
-  last.value.reset();
+  last.reset();
   Grip<FT> grip = grip_from_query<FT>(query);
   Point2<FT> corner = grip.corner_body();
-  for (std::size_t n = 0; n < key_fields.size(); ++n) last.key[n] = query.at(key_fields[n]);
-  last.value.emplace(CachedGrip<FT>{std::move(grip), std::move(corner)});
-  return *last.value;
+  last.emplace(CachedGrip<FT>{std::move(grip), std::move(corner)});
+  return *last;
 }
 
 // ---- to JSON text, without a JSON tree (the bytes of nlohmann's compact dump) ----
@@ -292,11 +316,23 @@ template <class FT>
 void append_json(std::string& out, const FT& x) {
   append_json_string(out, to_text(x));
 }
-/// The same for SmallRational (declared only, as for to_json).
+/// The same for SmallRational (small_rational.hpp is not included here): a
+/// small value's digits written in place, without a temporary string.
 template <class FT>
   requires std::is_same_v<FT, SmallRational>
 void append_json(std::string& out, const FT& x) {
-  append_json_string(out, x.text());
+  if (!x.is_small()) {
+    append_json_string(out, x.text());
+    return;
+  }
+  char digits[24];  // an int64 has at most 20 characters
+  out += '"';
+  out.append(digits, std::to_chars(digits, digits + sizeof digits, x.small_num()).ptr);
+  if (x.small_den() != 1) {
+    out += '/';
+    out.append(digits, std::to_chars(digits, digits + sizeof digits, x.small_den()).ptr);
+  }
+  out += '"';
 }
 
 template <class FT>
