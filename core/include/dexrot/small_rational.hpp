@@ -153,17 +153,22 @@ class SmallRational {
   }
   static bool fits(__int128 v) { return v >= -static_cast<__int128>(max) && v <= max; }
 
-  /// Binary gcd of two 64-bit magnitudes (gcd(0, b) = b).
+  /// Binary gcd of two 64-bit magnitudes (gcd(0, b) = b). A 1 on either side
+  /// (an integer's denominator) answers at once; the loop (Stein's, as in
+  /// Lemire's "faster binary gcd") takes |a - b| and min(a, b) without a
+  /// branch, so its steps do not wait on mispredicted swaps.
   static std::uint64_t gcd(std::uint64_t a, std::uint64_t b) {
     if (a == 0) return b;
     if (b == 0) return a;
-    int shift = __builtin_ctzll(a | b);
+    if (a == 1 || b == 1) return 1;
+    const int shift = __builtin_ctzll(a | b);
     a >>= __builtin_ctzll(a);
-    do {
-      b >>= __builtin_ctzll(b);
-      if (a > b) std::swap(a, b);
-      b -= a;
-    } while (b != 0);
+    b >>= __builtin_ctzll(b);
+    while (a != b) {  // both odd
+      const std::uint64_t lo = a < b ? a : b, diff = a < b ? b - a : a - b;  // diff even, nonzero
+      a = lo;
+      b = diff >> __builtin_ctzll(diff);
+    }
     return a << shift;
   }
   static std::uint64_t magnitude(std::int64_t v) { return v < 0 ? 0 - static_cast<std::uint64_t>(v) : v; }
