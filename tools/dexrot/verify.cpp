@@ -434,15 +434,15 @@ std::string compact_tables(const std::vector<Row>& rows, const json& headline, c
   }
   std::size_t w = 0;
   for (const auto& r : rows) w = std::max(w, r.claim->label().size());
-  os << "\nEvery reading (verdict, cases that met the hypothesis / cases, failing cases, non-degenerate):\n\n";
+  os << "\nEvery reading: its verdict, the cases that met its hypothesis / the cases, the failing cases\n"
+     << "and (where degeneracy is assessed) the non-degenerate ones:\n\n";
   for (const auto& r : rows) {
     const claims::Tally& t = r.part.tally;
     std::string counts = std::to_string(t.hypothesis) + "/" + std::to_string(t.cases);
     os << "  " << padded(r.claim->label(), w + 1) << padded(r.verdict, 8) << padded(counts, 12);
     if (t.failures) {
-      os << padded(std::to_string(t.failures) + " failing", 14);
-      if (r.claim->assesses_degeneracy)
-        os << (t.nondegenerate_failures ? std::to_string(t.nondegenerate_failures) + " non-degenerate" : "degenerate only");
+      os << padded(std::to_string(t.failures), 7);
+      if (r.claim->assesses_degeneracy) os << t.nondegenerate_failures;
     }
     os << (r.error.empty() ? "" : "  " + r.error.substr(0, 60)) << "\n";
   }

@@ -85,7 +85,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--queries", type=int, default=20000, help="queries per CLI run (the reference answers a tenth)")
-    ap.add_argument("--dexrot", default=str(ROOT / "build" / "release" / "tools" / "dexrot" / "dexrot"))
+    ap.add_argument("--dexrot", default=str(ROOT / "build" / "release" / "tools" / "dexrot"))
     ap.add_argument("--only", choices=["cli", "python"], help="one of the two measurements")
     a = ap.parse_args()
     load0 = os.getloadavg()[0]
@@ -130,17 +130,16 @@ def main():
                     few = qs[: n // 10]
                     kind = "Fractions" if fractions else "strings"
 
+                    # Each keeps its answers (a planner uses them), as query_many does.
                     def run_dexrot(queries, f=fractions):
-                        for q in queries:
-                            dexrot.query(q, fractions=f)
+                        return [dexrot.query(q, fractions=f) for q in queries]
 
                     def run_many(queries, f=fractions):
-                        dexrot.query_many(queries, fractions=f)
+                        return dexrot.query_many(queries, fractions=f)
 
                     def run_ref(queries, f=fractions):
                         cache = {}
-                        for q in queries:
-                            ref.answer(q, fractions=f, grip_cache=cache)
+                        return [ref.answer(q, fractions=f, grip_cache=cache) for q in queries]
 
                     td, tm, tr = [], [], []
                     for _ in range(a.rounds):

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -332,8 +333,16 @@ class DictFields {
 
  private:
   py::object value(const dexrot::SmallRational& x) const {
-    if (!fractions_) return py::str(x.text());
-    if (!x.is_small()) return fraction_type().type(py::str(x.text()));
+    if (!x.is_small()) return fractions_ ? fraction_type().type(py::str(x.text())) : py::str(x.text());
+    if (!fractions_) {  // x.text() without a temporary std::string
+      char text[48];
+      char* end = std::to_chars(text, text + 20, x.small_num()).ptr;
+      if (x.small_den() != 1) {
+        *end++ = '/';
+        end = std::to_chars(end, end + 20, x.small_den()).ptr;
+      }
+      return py::reinterpret_steal<py::object>(PyUnicode_FromStringAndSize(text, end - text));
+    }
     return fraction_type().make(py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_num())),
                                 py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_den())));
   }
