@@ -439,20 +439,23 @@ std::string compact_tables(const std::vector<Row>& rows, const json& headline, c
   for (const auto& r : rows) {
     const claims::Tally& t = r.part.tally;
     std::string counts = std::to_string(t.hypothesis) + "/" + std::to_string(t.cases);
-    os << "  " << padded(r.claim->label(), w + 1) << padded(r.verdict, 8) << padded(counts, 12);
+    std::string line = "  " + padded(r.claim->label(), w + 1) + padded(r.verdict, 8) + padded(counts, 12);
     if (t.failures) {
-      os << padded(std::to_string(t.failures), 7);
-      if (r.claim->assesses_degeneracy) os << t.nondegenerate_failures;
+      line += padded(std::to_string(t.failures), 7);
+      if (r.claim->assesses_degeneracy) line += std::to_string(t.nondegenerate_failures);
     }
-    os << (r.error.empty() ? "" : "  " + r.error.substr(0, 60)) << "\n";
+    if (!r.error.empty()) line += "  " + r.error.substr(0, 60);
+    os << line.substr(0, line.find_last_not_of(' ') + 1) << "\n";
   }
   bool any_failing = false;
   for (const auto& r : rows) any_failing = any_failing || r.part.tally.failures;
-  if (any_failing)
+  if (any_failing) {
     os << "\nCounterexamples: " << (f.corpus_dir.empty() ? std::string("corpus/counterexamples") : f.corpus_dir)
-       << "/<claim>/<reading>.json" << (f.corpus_dir.empty() ? " (committed; --write-corpus DIR writes this run's)" : "")
-       << (f.report_dir.empty() ? "" : "; each one's file: " + (std::filesystem::path(f.report_dir) / "report.md").string())
-       << "\n";
+       << "/<claim>/<reading>.json"
+       << (f.corpus_dir.empty() ? " (committed; --write-corpus DIR writes this run's)" : "") << "\n";
+    if (!f.report_dir.empty())
+      os << "(each one's file: " << (std::filesystem::path(f.report_dir) / "report.md").string() << ")\n";
+  }
   return os.str();
 }
 
