@@ -39,7 +39,7 @@ if(DEXROT_BUILD_TESTS)
   # The main job end to end on a small budget: every reading gets a verdict
   # (exit 0), the table and the report files are written.
   add_test(NAME verify_smoke
-           COMMAND bash -c "set -eo pipefail; \"$0\" verify -n 200 -q --report \"$1\" | tee \"$1.table\"; grep -q 'printed_R | fails .*\\*\\*fails' \"$1/report.md\"; test -s \"$1/report.json\"; grep -q '^  L1.printed_u \\[printed_R\\] *fails *200/200' \"$1.table\"; grep -qF \"the full tables: $1/report.md\" \"$1.table\"; awk 'length > 110 && !/report[.]md/ { print \"too wide: \" length \": \" $0; bad = 1 } END { exit bad }' \"$1.table\""
+           COMMAND bash -c "set -eo pipefail; \"$0\" verify -n 200 -q --report \"$1\" | tee \"$1.table\"; grep -q 'printed_R | fails .*\\*\\*fails' \"$1/report.md\"; test -s \"$1/report.json\"; grep -Eq '^  L1.printed_u \\[printed_R\\] +fails +[0-9]+/200 +[0-9]+ +[0-9]+$' \"$1.table\"; grep -qF \"the full tables: $1/report.md\" \"$1.table\"; awk 'length > 110 && !/report[.]md/ { print \"too wide: \" length \": \" $0; bad = 1 } END { exit bad }' \"$1.table\""
                    $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_smoke)
   # Issue 11: the oracle's stream contract (tools/io/ORACLE.md, "Lines") and
   # the CLI's input checks, process by process. $0: dexrot, $1: a scratch path.

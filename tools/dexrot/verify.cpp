@@ -451,8 +451,8 @@ std::string compact_tables(const std::vector<Row>& rows, const json& headline, c
   for (const auto& r : rows) any_failing = any_failing || r.part.tally.failures;
   if (any_failing) {
     os << "\nCounterexamples: " << (f.corpus_dir.empty() ? std::string("corpus/counterexamples") : f.corpus_dir)
-       << "/<claim>/<reading>.json"
-       << (f.corpus_dir.empty() ? " (committed; --write-corpus DIR writes this run's)" : "") << "\n";
+       << "/<claim>/<reading>.json" << (f.corpus_dir.empty() ? " (committed)\n--write-corpus DIR writes this run's" : "")
+       << "\n";
     if (!f.report_dir.empty())
       os << "(each one's file: " << (std::filesystem::path(f.report_dir) / "report.md").string() << ")\n";
   }
