@@ -319,7 +319,8 @@ std::string claims_fingerprint(const std::vector<const Claim*>& selected, std::u
   std::string text;
   for (const Claim* c : selected) {
     text += c->label() + '\n' + c->statement + '\n' + c->op + '\n' + claims::expectation_name(c->expected) + '\n' +
-            std::to_string(c->case_factor) + (c->assesses_degeneracy ? " degeneracy\n" : "\n");
+            std::to_string(c->case_factor) + "/" + std::to_string(c->case_divisor) +
+            (c->assesses_degeneracy ? " degeneracy\n" : "\n");
     for (const auto& t : c->required_tags) text += "requires " + t + '\n';
     claims::PrngSource src(claims::case_seed(seed, c->label(), 0));
     try {
@@ -759,7 +760,7 @@ Part checked_part(const Claim& claim, const json& j, const Shard& s, std::uint64
       throw std::runtime_error(who + "the tally counts sub-case " + tag + " " + std::to_string(n) +
                                " times, more than the cases meeting the hypothesis");
   // This shard's share of the reading's cases: every index with index % N == K - 1.
-  const std::size_t all = cases * claim.case_factor;
+  const std::size_t all = claim.cases_for(cases);
   const std::size_t share = all > s.k - 1 ? (all - (s.k - 1) + s.n - 1) / s.n : 0;
   if (y.cases > share || p.errors > share - y.cases || y.cases + p.errors != share)
     throw std::runtime_error(who + std::to_string(y.cases) + " cases and " + std::to_string(p.errors) +
@@ -821,7 +822,7 @@ int run_verify(const VerifyOptions& opts) {
   std::vector<std::size_t> remaining(selected.size(), 0);
   std::size_t total_cases = 0;
   for (std::size_t r = 0; r < selected.size(); ++r) {
-    const std::size_t cases = opts.cases * selected[r]->case_factor;
+    const std::size_t cases = selected[r]->cases_for(opts.cases);
     for (std::size_t b = first; b < cases; b += kChunk * stride) {
       const std::size_t e = std::min(cases, b + kChunk * stride);
       tasks.push_back({r, b, e});

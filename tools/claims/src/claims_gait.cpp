@@ -445,10 +445,12 @@ std::vector<Claim> gait_claims() {
                [](const json& q) { return check_gait(q, GaitReading::slip_acute); },
                {"more than 3 steps", "reassigned at a contact about to leave"}});
   c.back().found = Found::fails;  // only through ties (events tie): MODEL.md section 13
+  c.back().case_divisor = 8;      // slip gaits of 48 steps: an eighth of the cases keeps verify within minutes
   c.push_back({"A.four_finger_gait", "non_robust_any", "non_robust_acute for any triangle", "gait", E::to_find_out,
                [](Source& s) { return gait_query(s, GaitReading::slip_any); },
                [](const json& q) { return check_gait(q, GaitReading::slip_any); }, {"not acute"}});
   c.back().found = Found::fails;
+  c.back().case_divisor = 8;
   c.push_back({"A.four_finger_gait", "non_robust_planned",
                "the paper's non-robust algorithm with the planner's choice of slip ('precalculating the amount of "
                "slip'), any triangle, any equilibrium start: some policy of a stated family - every step stops at a "
@@ -458,6 +460,7 @@ std::vector<Claim> gait_claims() {
                [](const json& q) { return check_gait(q, GaitReading::slip_planned); },
                {"not acute", "reached only by a smaller slip"}});
   c.back().found = Found::fails;
+  c.back().case_divisor = 8;  // up to four policies of 48 slip steps per case
   c.back().headline =
       "the algorithm of section 2.2 as printed (steps 1-4, fingers reassigned at every block or contact about to "
       "slide off) on the triangle it is given, with the planner's choice of 'the amount of slip' (a stated family "

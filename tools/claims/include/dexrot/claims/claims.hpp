@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -62,6 +63,12 @@ struct Claim {
   /// verify runs this many times its case count for this reading (rare
   /// failures: the corpus must find them deterministically).
   std::size_t case_factor = 1;
+  /// ... and this many times fewer (at least one case): its cases are costly
+  /// (the slip gaits, whose values grow with their steps). The table prints
+  /// the cases each reading ran.
+  std::size_t case_divisor = 1;
+  /// The cases a run of `cases` per reading gives this reading.
+  std::size_t cases_for(std::size_t cases) const { return std::max<std::size_t>(1, cases * case_factor / case_divisor); }
   /// The suite's established verdict (set beside the entry in its group file).
   Found found = Found::holds;
   /// Non-empty for the headline reading of its ID: its fairest reading (SPEC
