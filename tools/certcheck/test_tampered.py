@@ -22,8 +22,9 @@ TRI = q([[0, 0], [3, 0], [0, 4]])                        # robust, certificate, 
 IRR = q([[0, 0], [7, 0], [2, 5]])                        # robust, irrational lengths
 R11 = q([[0, 0], [11, 0], [11, 10], [0, 10]])            # not robust, empty_round 21
 R101 = q([[0, 0], [101, 0], [101, 100], [0, 100]])       # not robust, empty_round 201
-R101_50 = q(R101["polygon"], max_rounds=50)              # undecided: survivors = W_50
-R101_60 = q(R101["polygon"], max_rounds=60)              # undecided: survivors = W_60
+R101_50 = q(R101["polygon"], max_rounds=1)               # undecided at round 1 (the budget)
+R101_60 = q(R101["polygon"], steps=60)                   # its horizon: W_60
+H50 = q(R101["polygon"], steps=50)                       # its horizon: W_50
 QUAD = q([[0, 0], [2, 0], [3, 1], [1, 3]])               # not robust, irrational positions
 
 
@@ -38,8 +39,8 @@ def edit(a, path, value):
 
 def main():
     dexrot = sys.argv[1]
-    names = ("TRI", "IRR", "R11", "R101", "R101_50", "R101_60", "QUAD")
-    queries = [TRI, IRR, R11, R101, R101_50, R101_60, QUAD]
+    names = ("TRI", "IRR", "R11", "R101", "R101_50", "R101_60", "QUAD", "H50")
+    queries = [TRI, IRR, R11, R101, R101_50, R101_60, QUAD, H50]
     A = dict(zip(names, ask_oracle(dexrot, queries)))
     Q = dict(zip(names, queries))
     bad = 0
@@ -55,13 +56,13 @@ def main():
              "domain": "(1, 3)", "invariant": "(1, 3)", "positive_length": True}  # a non-simple closed walk: two laps
     ext["two_laps"] = ("TRI", edit(A["TRI"], ["certificate"], twice))
     ext["post_fixed"] = ("TRI", edit(A["TRI"], ["post_fixed"], A["TRI"]["survivors"]))
-    hor = {"steps": 50, "survivors": A["R101_50"]["survivors"]}
+    hor = {"steps": 50, "survivors": A["H50"]["horizon"]["survivors"]}
     ext["horizon"] = ("R101", edit(A["R101"], ["horizon"], hor))
     ext["horizon_in_phase"] = ("R101", edit(ext["phases"][1], ["horizon"], hor))
     ext["start_survives"] = ("R101s", edit(A["R101"], ["start_survives"], 200))
     ext["start_in_phase"] = ("R101s", edit(ext["phases"][1], ["start_survives"], 200))
     # past the rounds of an undecided answer: a horizon and a start it did not reach
-    ext["horizon_past_rounds"] = ("R101_50", edit(A["R101_50"], ["horizon"], {"steps": 60, "survivors": A["R101_60"]["survivors"]}))
+    ext["horizon_past_rounds"] = ("R101_50", edit(A["R101_50"], ["horizon"], {"steps": 60, "survivors": A["R101_60"]["horizon"]["survivors"]}))
     ext["start_past_rounds"] = ("R101_50s", edit(A["R101_50"], ["start_survives"], 200))
     Q["R101_50s"] = dict(R101_50, start={"triple": [0, 1, 2], "sigma": "0"})
     # the shape of the core's WIP answers (64bc4ba): phases [], explicit_rounds, a horizon and a
