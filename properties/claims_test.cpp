@@ -61,7 +61,7 @@ TEST_P(ClaimTest, AsFound) {
     EXPECT_TRUE(ok) << claim.label() << " failed; the shrunk oracle query is printed above";
     EXPECT_EQ(tally.verdict(claim), "holds") << "no generated case met the hypothesis or a required sub-case";
   } else {
-    const std::size_t n = std::max<std::size_t>(1, dexrot::props::case_count() / claim.case_divisor);
+    const std::size_t n = claim.cases_for(dexrot::props::case_count()) / claim.case_factor;
     for (std::size_t c = 0; c < n; ++c) {
       PrngSource src = dexrot::props::case_source(claim.label(), c);
       tally.add(run_case(claim, src));

@@ -756,7 +756,7 @@ Part checked_part(const Claim& claim, const json& j, const Shard& s, std::uint64
                              std::to_string(y.hypothesis) + ", failures " + std::to_string(y.failures) +
                              ", non-degenerate failures " + std::to_string(y.nondegenerate_failures) + ")");
   for (const auto& [tag, n] : y.tags)
-    if (n > y.hypothesis)
+    if (tag.rfind("not met: ", 0) == 0 ? n > y.cases - y.hypothesis : n > y.hypothesis)
       throw std::runtime_error(who + "the tally counts sub-case " + tag + " " + std::to_string(n) +
                                " times, more than the cases meeting the hypothesis");
   // This shard's share of the reading's cases: every index with index % N == K - 1.

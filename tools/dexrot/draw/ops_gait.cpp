@@ -6,6 +6,8 @@
 #include "text.hpp"
 
 #include "dexrot/gait.hpp"
+#include "dexrot/gait_field.hpp"
+#include "dexrot/io/errors.hpp"
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/io/ops_blocking.hpp"
 #include "dexrot/io/oracle.hpp"
@@ -25,6 +27,12 @@ Picture draw_gait(const json& q, const json& answer) {
   const GaitMode mode = req.mode;
   const AngleValue<Q>& request = req.angle;
   V P = req.P, Qp = req.Q;
+  // Robust/exact gaits on irrational lengths run in the field of the edge
+  // lengths (gait_field.hpp); the drawing's geometry is rational only.
+  if (mode != GaitMode::slip && !gait_field_is_rational(poly, P, Qp))
+    throw io::InputError(io::ErrorCode::unsupported,
+                         "dexrot draw: a robust or exact gait on a polygon with irrational edge lengths runs in the "
+                         "field of the lengths and is not drawn yet (ask the oracle for its exact steps)");
   GaitResult<Q> r = run_gait(poly, edges, P, Qp, request, mode, req.max_steps, req.slip_fraction);
   // The same request the oracle ran: make sure this run is the oracle's run.
   if (!answer.contains("steps") || answer["steps"].size() != r.steps.size() || answer.value("reached", !r.reached) != r.reached)

@@ -68,7 +68,10 @@ struct Claim {
   /// the cases each reading ran.
   std::size_t case_divisor = 1;
   /// The cases a run of `cases` per reading gives this reading.
-  std::size_t cases_for(std::size_t cases) const { return std::max<std::size_t>(1, cases * case_factor / case_divisor); }
+  /// A divisor never takes a reading below min(cases, 20) (small runs stay non-vacuous).
+  std::size_t cases_for(std::size_t cases) const {
+    return std::max<std::size_t>(std::min<std::size_t>(cases, 20), cases * case_factor / case_divisor);
+  }
   /// The suite's established verdict (set beside the entry in its group file).
   Found found = Found::holds;
   /// Non-empty for the headline reading of its ID: its fairest reading (SPEC
