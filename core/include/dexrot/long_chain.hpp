@@ -144,28 +144,7 @@ CompactChain<FT> compact_descend(const StepGraph<FT>& g, const SurvivalResult<FT
             RootSpan<FT> z;
             return period(k, qtop - (j + 1) * k, node, x + FT(j) * shift, &t, &l, &e, &z) && t == T0;
           };
-          std::size_t lo = 0, hi = 0;
-          for (std::size_t j = 1;;) {
-            if (j > jmax) {
-              hi = jmax + 1;
-              break;
-            }
-            if (!good(j)) {
-              hi = j;
-              break;
-            }
-            lo = j;
-            if (j == jmax) {
-              hi = jmax + 1;
-              break;
-            }
-            j = j > jmax / 2 ? jmax : 2 * j;
-          }
-          while (hi - lo > 1) {
-            const std::size_t mid = lo + (hi - lo) / 2;
-            if (good(mid)) lo = mid;
-            else hi = mid;
-          }
+          const std::size_t lo = largest_good(jmax, good);
           J = lo + 1;
           x = x + FT(J) * shift;
         } else {

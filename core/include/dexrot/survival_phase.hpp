@@ -118,6 +118,27 @@ SurvivalState<FT> traced_rounds(const Graph& g, SurvivalState<FT> s, std::size_t
   return s;
 }
 
+/// The largest q in [0, qmax] with good(q), for a predicate true on an
+/// interval containing 0 (the phase lemma's traces): doubling, then bisection.
+template <class Good>
+std::size_t largest_good(std::size_t qmax, Good&& good) {
+  std::size_t lo = 0, hi = qmax + 1;  // good(lo); hi is bad or beyond qmax
+  for (std::size_t q = 1; q <= qmax; q = q > qmax / 2 ? qmax : 2 * q) {
+    if (!good(q)) {
+      hi = q;
+      break;
+    }
+    lo = q;
+    if (q == qmax) break;
+  }
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (good(mid)) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
 /// An accelerated jump: the rounds m0 + q p are S0 + q delta for q = 0..repeats.
 template <class FT>
 struct SurvivalPhase {
@@ -155,35 +176,12 @@ std::optional<SurvivalPhase<FT>> find_phase(const Graph& g, const SurvivalState<
     return true;
   };
   const std::size_t qmax = max_repeats - 1;  // the largest q whose period may be proved
-  std::size_t lo = 0, hi = 0;                // good(lo); hi > lo is bad or beyond qmax
-  for (std::size_t q = 1;;) {
-    if (q > qmax) {
-      hi = qmax + 1;
-      break;
-    }
+  std::size_t lo = largest_good(qmax, [&](std::size_t q) {  // last_good ends as F^p(S(lo))
     SurvivalState<FT> R;
-    if (!good(q, &R)) {
-      hi = q;
-      break;
-    }
-    lo = q;
+    if (!good(q, &R)) return false;
     last_good = std::move(R);
-    if (q == qmax) {
-      hi = qmax + 1;
-      break;
-    }
-    q = q > qmax / 2 ? qmax : 2 * q;
-  }
-  while (hi - lo > 1) {
-    std::size_t mid = lo + (hi - lo) / 2;
-    SurvivalState<FT> R;
-    if (good(mid, &R)) {
-      lo = mid;
-      last_good = std::move(R);
-    } else {
-      hi = mid;
-    }
-  }
+    return true;
+  });
   // The second end check: F^p(S(lo)) = S(lo + 1). (At lo = 0 it is R0's check.)
   if (lo > 0 && (!same_structure(last_good, S0) || end_points(last_good) != end_points(ph.at(lo + 1)))) {
     lo = 0;  // A(S(q)) - S(q + 1) is affine, zero at 0 and not at lo: only q = 0 is proved
