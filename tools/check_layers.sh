@@ -34,8 +34,10 @@ check tools/io "dexrot/claims/|rapidcheck|CLI/|pybind11/|$cli_headers" \
 check tools/claims "CLI/|pybind11/|$cli_headers" \
   "the CLI, the fuzz harnesses or the property suites (claims sit on core and io)"
 # No floating point in the exact core (SPEC 1), sources and tests. Exempt by name:
-#   interval_filter.hpp       decides orientation signs in interval arithmetic with directed
-#                             rounding and falls back to exact whenever the interval contains 0
+#   interval_filter.hpp       decides orientation signs and surd signs/comparisons (mpq) in
+#                             interval arithmetic with outward steps and falls back to exact
+#                             whenever the interval contains 0 (core/tests/surd_filter_test
+#                             compares every surd answer with the unfiltered cpp_rational one)
 #                             (its outward steps on doubles are tested in fuzz/float_orientation_test).
 fp=$(grep -rnwE "float|double|long double" core --include=*.hpp --include=*.cpp |
        grep -v "^core/include/dexrot/interval_filter.hpp:" |

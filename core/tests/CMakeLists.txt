@@ -8,7 +8,7 @@
 include(GoogleTest)
 
 foreach(name events_test regions_test survival_test survival_phase_test closed_walks_test friction_test small_rational_test
-             errors_test sign_test multiquadratic_test)
+             errors_test sign_test multiquadratic_test surd_filter_test)
   add_executable(dexrot_${name} ${name}.cpp)
   target_link_libraries(dexrot_${name} PRIVATE dexrot::core GTest::gtest_main)
   gtest_discover_tests(dexrot_${name} DISCOVERY_TIMEOUT 60)

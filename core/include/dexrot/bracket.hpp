@@ -36,9 +36,13 @@ FT power_of_two(long long e) {
 
 }  // namespace detail
 
-/// Rationals 0 < lo < |x| < hi with hi - lo <= |x| 2^-bits, for x != 0.
+namespace detail {
+
+/// The brackets of bracket_magnitude for two precisions bits <= fine from one
+/// bisection: the coarse one is the state after `bits` halvings, finished as
+/// bracket_magnitude finishes it, so each equals bracket_magnitude's own.
 template <class FT>
-std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
+std::pair<std::pair<FT, FT>, std::pair<FT, FT>> bracket_magnitudes(const Surd<FT>& x, int bits, int fine) {
   const Surd<FT> m = x.sign() == Sign::negative ? -x : x;
   // Dyadic ends (a power of two, then bisection), so the bracket's size is its
   // precision, not the size of x's coefficients. The start is within a few
@@ -56,15 +60,28 @@ std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
   FT lo(0), hi = detail::power_of_two<FT>(e - 4);
   while (compare(Surd<FT>(hi), m) != Comparison::larger) hi *= 2;
   while (compare(Surd<FT>(FT(hi / 2)), m) == Comparison::larger) hi /= 2;  // now |x| < hi <= 2 |x|
-  for (int n = 0; n <= bits; ++n) {
+  auto finish = [&m](FT l, FT h) {
+    if (compare(Surd<FT>(h), m) == Comparison::equal) h += h - l;
+    if (sign_of(l) == Sign::zero) l = h / 4;
+    while (compare(Surd<FT>(l), m) != Comparison::smaller) l /= 2;
+    return std::make_pair(l, h);
+  };
+  std::pair<FT, FT> coarse;
+  for (int n = 0; n <= fine; ++n) {
     FT mid = (lo + hi) / 2;
     if (compare(Surd<FT>(mid), m) == Comparison::smaller) lo = mid;
     else hi = mid;
+    if (n == bits) coarse = finish(lo, hi);
   }
-  if (compare(Surd<FT>(hi), m) == Comparison::equal) hi += hi - lo;
-  if (sign_of(lo) == Sign::zero) lo = hi / 4;
-  while (compare(Surd<FT>(lo), m) != Comparison::smaller) lo /= 2;
-  return {lo, hi};
+  return {coarse, finish(lo, hi)};
+}
+
+}  // namespace detail
+
+/// Rationals 0 < lo < |x| < hi with hi - lo <= |x| 2^-bits, for x != 0.
+template <class FT>
+std::pair<FT, FT> bracket_magnitude(const Surd<FT>& x, int bits) {
+  return detail::bracket_magnitudes(x, -1, bits).second;  // no coarse snapshot
 }
 
 /// The rational strictly between 0 and x (x != 0), within |x| 2^-bits of x.
@@ -107,7 +124,9 @@ FT simplest_between(FT lo, std::optional<FT> hi) {
 /// interval (lo, lo') of two lower brackets of |x|, lo' the finer one.
 template <class FT>
 FT simplest_short_of(const Surd<FT>& x, int bits) {
-  const FT lo = bracket_magnitude(x, bits).first, lo_fine = bracket_magnitude(x, bits + 8).first;
+  const auto [coarse, fine] = detail::bracket_magnitudes(x, bits, bits + 8);
+  const FT& lo = coarse.first;
+  const FT& lo_fine = fine.first;
   const FT s = lo < lo_fine ? simplest_between(lo, std::optional<FT>(lo_fine)) : lo;
   return x.sign() == Sign::negative ? FT(-s) : s;
 }

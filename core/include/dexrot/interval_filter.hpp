@@ -1,4 +1,6 @@
-// interval_filter.hpp - the orientation predicate for SmallRational (the one
+// interval_filter.hpp - the orientation predicate for SmallRational, and the
+// signs and comparisons of surds a + b sqrt(r) over mpq (surd.hpp; at the end,
+// with their own range conditions) (the one
 // floating-point file of core/, exempted by name in tools/check_layers.sh; its
 // outward steps are tested in fuzz/float_orientation_test: it decides signs
 // only, never a value).
@@ -47,7 +49,9 @@
 
 #include <bit>
 #include <cfloat>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 
 // No contraction of a * b + c into an FMA in the filter's operations (clang
 // honours the pragma per block; g++ ignores it, where the bit_cast barrier of
@@ -81,6 +85,10 @@ inline constexpr double zero_step = 0x1p-400;
 /// A closed interval [lo, hi] of doubles containing one exact value.
 struct FilterInterval {
   double lo, hi;
+  [[gnu::always_inline]] friend FilterInterval operator+(const FilterInterval& a, const FilterInterval& b) {
+    DEXROT_NO_FP_CONTRACT
+    return {widen_down(a.lo + b.lo), widen_up(a.hi + b.hi)};
+  }
   [[gnu::always_inline]] friend FilterInterval operator-(const FilterInterval& a, const FilterInterval& b) {
     DEXROT_NO_FP_CONTRACT
     return {widen_down(a.lo - b.hi), widen_up(a.hi - b.lo)};
@@ -179,7 +187,98 @@ using Int512 = boost::multiprecision::number<
   return sign_from_int(d.sign());
 }
 
+/// An interval containing sqrt(v) for every v >= 0 of x (sqrt is correctly
+/// rounded in IEEE, so one outward step each side suffices).
+inline FilterInterval sqrt_of(const FilterInterval& x) {
+  double lo = x.lo > 0 ? std::sqrt(x.lo) : 0.0;
+  return {lo > 0 ? widen_down(lo) : 0.0, widen_up(std::sqrt(x.hi > 0 ? x.hi : 0.0))};
+}
+
+/// Surd signs (surd.hpp) for mpq. floor(log2 |q|) within one, from bit lengths.
+inline long log2_size(const mpq_t q) {
+  return static_cast<long>(mpz_sizeinbase(mpq_numref(q), 2)) - static_cast<long>(mpz_sizeinbase(mpq_denref(q), 2));
+}
+
+/// An interval containing the rational q when it is 0 or of magnitude within
+/// (2^-501, 2^501); false otherwise. mpq_get_d is within one ulp (GMP
+/// truncates towards zero), so [prev(d), next(d)] holds q.
+inline bool enclose_mpq(const mpq_t q, FilterInterval& out) {
+  if (mpq_sgn(q) == 0) {
+    out = {0.0, 0.0};
+    return true;
+  }
+  long bits = log2_size(q);
+  if (bits > 500 || bits < -500) return false;
+  double d = mpq_get_d(q);
+  out = {widen_down(d), widen_up(d)};
+  return true;
+}
+
+/// An interval containing a + b sqrt(r) (r >= 0), or false when an entry is
+/// out of range. A radicand far from 1 (canonical radicands are integers, often
+/// of hundreds of bits) is scaled exactly first: b sqrt(r) = (b 2^k) sqrt(r 4^-k).
+/// Then |a|, |b'|, r' lie in (2^-501, 2^501) (or are 0), sqrt(r') in
+/// (2^-251, 2^251), so every value lies in (2^-752, 2^752) or is an exact 0
+/// of a difference of doubles (granularity at least 2^-804): no overflow, no
+/// subnormal (the conditions of the header comment).
+inline bool surd_interval(const Rational& a, const Rational& b, const Rational& r, FilterInterval& out) {
+  FilterInterval ia, ib, ir;
+  if (!enclose_mpq(a.backend().data(), ia)) return false;
+  const mpq_t& rq = r.backend().data();
+  const long rbits = mpq_sgn(rq) == 0 ? 0 : log2_size(rq);
+  if (rbits > 400 || rbits < -400) {
+    const long k = rbits / 2;
+    mpq_t bs, rs;
+    mpq_init(bs);
+    mpq_init(rs);
+    if (k > 0) {
+      mpq_mul_2exp(bs, b.backend().data(), static_cast<mp_bitcnt_t>(k));
+      mpq_div_2exp(rs, rq, static_cast<mp_bitcnt_t>(2 * k));
+    } else {
+      mpq_div_2exp(bs, b.backend().data(), static_cast<mp_bitcnt_t>(-k));
+      mpq_mul_2exp(rs, rq, static_cast<mp_bitcnt_t>(-2 * k));
+    }
+    const bool ok = enclose_mpq(bs, ib) && enclose_mpq(rs, ir);
+    mpq_clear(bs);
+    mpq_clear(rs);
+    if (!ok) return false;
+  } else if (!enclose_mpq(b.backend().data(), ib) || !enclose_mpq(rq, ir)) {
+    return false;
+  }
+  out = ia + ib * sqrt_of(ir);
+  return true;
+}
 }  // namespace filter_detail
+
+/// The sign of a + b sqrt(r) (r >= 0) for mpq, when the interval filter is
+/// sure of it; nullopt sends the caller to the exact test (surd.hpp). Any
+/// other number type: never filtered (the template below).
+inline std::optional<Sign> filtered_surd_sign(const Rational& a, const Rational& b, const Rational& r) {
+  filter_detail::FilterInterval v;
+  if (!filter_detail::surd_interval(a, b, r, v)) return std::nullopt;
+  if (v.lo > 0) return Sign::positive;
+  if (v.hi < 0) return Sign::negative;
+  return std::nullopt;
+}
+template <class FT>
+std::optional<Sign> filtered_surd_sign(const FT&, const FT&, const FT&) {
+  return std::nullopt;
+}
+
+/// x = a1 + b1 sqrt(r1) against y = a2 + b2 sqrt(r2) for mpq when the two
+/// intervals are disjoint; nullopt otherwise (then the exact comparison).
+inline std::optional<Comparison> filtered_surd_compare(const Rational& a1, const Rational& b1, const Rational& r1,
+                                                      const Rational& a2, const Rational& b2, const Rational& r2) {
+  filter_detail::FilterInterval x, y;
+  if (!filter_detail::surd_interval(a1, b1, r1, x) || !filter_detail::surd_interval(a2, b2, r2, y)) return std::nullopt;
+  if (x.hi < y.lo) return Comparison::smaller;
+  if (y.hi < x.lo) return Comparison::larger;
+  return std::nullopt;
+}
+template <class FT>
+std::optional<Comparison> filtered_surd_compare(const FT&, const FT&, const FT&, const FT&, const FT&, const FT&) {
+  return std::nullopt;
+}
 
 /// Orientation of (a, b, c) on SmallRational: left_turn, collinear or
 /// right_turn; the same answer as the generic orientation (vec2.hpp).

@@ -28,6 +28,7 @@
 #pragma once
 
 #include "dexrot/field.hpp"
+#include "dexrot/interval_filter.hpp"
 
 #include <optional>
 #include <ostream>
@@ -68,6 +69,7 @@ Sign sign_of_sum(Sign sa, Sign sb, Squares squares) {
 /// Sign of a + b*sqrt(r) for r >= 0 (the one-root test).
 template <class FT>
 Sign sign_of_surd(const FT& a, const FT& b, const FT& r) {
+  if (auto s = filtered_surd_sign(a, b, r)) return *s;  // mpq: interval filter, exact below when in doubt
   Sign sa = sign_of(a);
   Sign sb = sign_of(r) == Sign::zero ? Sign::zero : sign_of(b);
   return sign_of_sum(sa, sb, [&] { return sign_of(FT(a * a - b * b * r)); });
@@ -126,6 +128,7 @@ class Surd {
 
   /// smaller, equal, larger as x <, ==, > y. Exact for any two radicands.
   friend Comparison compare(const Surd& x, const Surd& y) {
+    if (auto c = filtered_surd_compare(x.a_, x.b_, x.r_, y.a_, y.b_, y.r_)) return *c;  // mpq: disjoint intervals
     // sign of p + q sqrt(r1) + w sqrt(r2)
     const FT p = x.a_ - y.a_;
     const FT& q = x.b_;
