@@ -27,7 +27,11 @@
 #   tools/fuzz.sh stats                      exec/s and coverage of the last runs (logs)
 #
 # Extra libFuzzer flags: DEXROT_FUZZ_FLAGS="-only_ascii=1 ...". Another build
-# directory: DEXROT_FUZZ_BUILD=build/other (configured by the caller).
+# directory: DEXROT_FUZZ_BUILD=build/other (configured by the caller), or
+# DEXROT_FUZZ_BUILD=build/fuzz-volume (preset fuzz-volume: -O2 and the
+# undefined-behaviour sanitizer only, for long runs: ASan's allocator made the
+# claims harnesses 9x slower; replay its corpus in build/fuzz afterwards,
+# `tools/fuzz.sh reproduce H build/fuzz-volume/work/H/*`, fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -62,9 +66,11 @@ option_value() {  # option_value H KEY
 
 build() {
   command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
-  if [ "$BUILD" = "$ROOT/build/fuzz" ]; then
-    cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz --target dexrot_fuzzers
+  if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ]; then
+    local preset
+    preset=$(basename "$BUILD")
+    cmake --preset "$preset" >/dev/null
+    cmake --build --preset "$preset" --target dexrot_fuzzers
   else
     cmake --build "$BUILD" --target dexrot_fuzzers
   fi
@@ -75,9 +81,11 @@ build_only() {
   command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
   local targets=()
   for h in "$@"; do targets+=("fuzz_$h"); done
-  if [ "$BUILD" = "$ROOT/build/fuzz" ]; then
-    cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz --target "${targets[@]}"
+  if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ]; then
+    local preset
+    preset=$(basename "$BUILD")
+    cmake --preset "$preset" >/dev/null
+    cmake --build --preset "$preset" --target "${targets[@]}"
   else
     cmake --build "$BUILD" --target "${targets[@]}"
   fi
