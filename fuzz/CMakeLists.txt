@@ -111,6 +111,8 @@ if(TARGET dexrot)
   add_test(NAME corpus_regeneration_clean
            COMMAND bash ${PROJECT_SOURCE_DIR}/tools/regen-corpus.sh --check
                    --dexrot $<TARGET_FILE:dexrot> --float-foil $<TARGET_FILE:float_foil>)
-  # ~4 min on 2 quiet cores; the timeout leaves room for a loaded machine (it was hit at load 13).
-  set_tests_properties(corpus_regeneration_clean PROPERTIES TIMEOUT 1200 LABELS corpus)
+  # ~2.5 min on 2 quiet cores; the timeout leaves room for a loaded machine (it was hit at load 13).
+  # COST: ctest starts the costliest tests first (a clean checkout has no
+  # timing data, and this one, listed last, ran alone at the end).
+  set_tests_properties(corpus_regeneration_clean PROPERTIES TIMEOUT 1200 LABELS corpus COST 1000)
 endif()

@@ -159,21 +159,21 @@ if(DEXROT_BUILD_TESTS)
              exit $bad]=] $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_unusable_dirs)
   # Issue 10: verify on every core and on many machines gives one answer. The
   # corpus paths are relative (same text in every table), each run in its own folder.
-  # 8 cases a reading: enough for every failing reading to write its entry, and
-  # the slip readings (which run min(cases, 20) at least) stay cheap.
+  # 20 cases a reading: the fewest at which no reading is vacuous (at 8 some
+  # are, and verify exits 1).
   add_test(NAME verify_jobs_deterministic
            COMMAND bash -c [=[
              d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/j1" "$w/j3"
-             (cd "$w/j1" && timeout 300 "$d" verify -n 8 -j 1 -q --report report --write-corpus corpus >table) || exit 1
-             (cd "$w/j3" && timeout 300 "$d" verify -n 8 -j 3 -q --report report --write-corpus corpus >table) || exit 1
+             (cd "$w/j1" && timeout 300 "$d" verify -n 20 -j 1 -q --report report --write-corpus corpus >table) || exit 1
+             (cd "$w/j3" && timeout 300 "$d" verify -n 20 -j 3 -q --report report --write-corpus corpus >table) || exit 1
              test -s "$w/j1/report/report.json" && test -n "$(ls -A "$w/j1/corpus")" || { echo "FAIL: nothing written"; exit 1; }
              diff -r -x timing.json "$w/j1" "$w/j3" && echo "-j 1 and -j 3: same table, report and corpus"]=]
                    $<TARGET_FILE:dexrot> ${CMAKE_CURRENT_BINARY_DIR}/verify_jobs_deterministic)
   add_test(NAME verify_shards_merge
            COMMAND bash -c [=[
              d=$0 w=$1; rm -rf "$w"; mkdir -p "$w/single" "$w/merged"
-             (cd "$w/single" && timeout 300 "$d" verify -n 8 -j 2 -q --report report --write-corpus corpus >table) || exit 1
-             for k in 1 2 3; do timeout 300 "$d" verify -n 8 -j 1 -q --shard $k/3 --report "$w/shards" >/dev/null || exit 1; done
+             (cd "$w/single" && timeout 300 "$d" verify -n 20 -j 2 -q --report report --write-corpus corpus >table) || exit 1
+             for k in 1 2 3; do timeout 300 "$d" verify -n 20 -j 1 -q --shard $k/3 --report "$w/shards" >/dev/null || exit 1; done
              (cd "$w/merged" && timeout 300 "$d" merge "$w"/shards/shard-*-of-3.json -q --report report --write-corpus corpus >table) ||
                exit 1
              diff -r -x timing.json "$w/single" "$w/merged" && echo "3 shards merged: the single run's table, report and corpus"]=]
@@ -224,6 +224,8 @@ if(DEXROT_BUILD_TESTS)
   endforeach()
   set_tests_properties(oracle_read_errors oracle_write_errors verify_rejects_bad_numbers verify_unusable_dirs
                        PROPERTIES LABELS adversarial)
+  # The long ones first (ctest's COST; fuzz/CMakeLists.txt, corpus_regeneration_clean, says why).
+  set_tests_properties(verify_jobs_deterministic verify_shards_merge verify_smoke setup_sudo PROPERTIES COST 500)
 endif()
 
 # certcheck: the independent checker of robust answers (tools/certcheck/README.md).
