@@ -28,8 +28,16 @@ endif()
 if(DEXROT_BUILD_TESTS)
   include(GoogleTest)
   # dexrot draw: SVG pictures of queries and of every corpus entry.
-  add_executable(draw_test dexrot/draw_test.cpp ${DEXROT_DRAW_SOURCES})
-  target_link_libraries(draw_test PRIVATE dexrot::io_testing GTest::gtest_main)
+  # It links the drawings of dexrot_cli when the tools are built (compiling
+  # them a second time here cost about a minute of every clean build).
+  if(TARGET dexrot_cli)
+    add_executable(draw_test dexrot/draw_test.cpp)
+    target_link_libraries(draw_test PRIVATE dexrot_cli dexrot::io_testing GTest::gtest_main)
+  else()
+    add_executable(draw_test dexrot/draw_test.cpp ${DEXROT_DRAW_SOURCES})
+    target_include_directories(draw_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dexrot)
+    target_link_libraries(draw_test PRIVATE dexrot::io_testing GTest::gtest_main)
+  endif()
   gtest_discover_tests(draw_test DISCOVERY_TIMEOUT 60)
   # Issue 11's reproducers and the worst known query of each op with their
   # bounds (ctest -L adversarial, tools/adversarial.sh).
