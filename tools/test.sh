@@ -3,7 +3,7 @@
 # DEXROT_CASES sizes the property suites (default 200 cases per property).
 # Then, when clang++ is there, the fuzz smoke (tools/fuzz.sh smoke): a second
 # build tree, build/fuzz (clang, address + undefined sanitizers; about 0.9 GB
-# of disk and, on 2 cores, longer than the release build), then every
+# of disk and, on 2 cores, about 8 minutes with the runs), then every
 # libFuzzer harness for DEXROT_FUZZ_SMOKE_SECONDS (default 5) on its committed
 # corpus. DEXROT_FUZZ_SMOKE=off skips it; DEXROT_FUZZ_SMOKE="H1 H2" builds and
 # runs only those harnesses (tools/fuzz.sh list), which shortens the build.
@@ -18,7 +18,7 @@ if [ "$smoke" = off ] || [ "$smoke" = 0 ]; then
   echo "test.sh: DEXROT_FUZZ_SMOKE=$smoke: skipping the fuzz smoke (tools/fuzz.sh smoke)"
 elif command -v clang++ >/dev/null 2>&1; then
   echo "test.sh: now the fuzz smoke: a second build (build/fuzz, clang with sanitizers: about 0.9 GB of disk," \
-       "and on 2 cores longer than the release build), then each harness ${DEXROT_FUZZ_SMOKE_SECONDS:-5} s." \
+       "about 8 minutes on 2 cores), then each harness ${DEXROT_FUZZ_SMOKE_SECONDS:-5} s." \
        "DEXROT_FUZZ_SMOKE=off skips it; DEXROT_FUZZ_SMOKE=\"oracle_lines\" runs one harness."
   if [ "$smoke" = all ]; then
     tools/fuzz.sh smoke "${DEXROT_FUZZ_SMOKE_SECONDS:-5}"
