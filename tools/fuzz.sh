@@ -64,31 +64,27 @@ option_value() {  # option_value H KEY
   flags_of "$1" | sed -n "s/^-$2=//p"
 }
 
-build() {
+# build_targets T...: these targets, in the preset's tree (build/fuzz,
+# build/fuzz-volume) or in a tree the caller configured.
+build_targets() {
   command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
   if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ]; then
     local preset
     preset=$(basename "$BUILD")
     cmake --preset "$preset" >/dev/null
-    cmake --build --preset "$preset" --target dexrot_fuzzers
+    cmake --build --preset "$preset" --target "$@"
   else
-    cmake --build "$BUILD" --target dexrot_fuzzers
+    cmake --build "$BUILD" --target "$@"
   fi
 }
 
+build() { build_targets dexrot_fuzzers; }
+
 # build_only H...: only these harnesses' targets (a shorter build than `build`).
 build_only() {
-  command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
   local targets=()
   for h in "$@"; do targets+=("fuzz_$h"); done
-  if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ]; then
-    local preset
-    preset=$(basename "$BUILD")
-    cmake --preset "$preset" >/dev/null
-    cmake --build --preset "$preset" --target "${targets[@]}"
-  else
-    cmake --build "$BUILD" --target "${targets[@]}"
-  fi
+  build_targets "${targets[@]}"
 }
 
 ensure_built() { [ -x "$(binary "$1")" ] || build; }
