@@ -161,6 +161,118 @@ TEST(Draw, GaitDrawsStepsWithFingers) {
   EXPECT_TRUE(has(svg, "blocked_j"));
 }
 
+/// The values of attribute `attr` of the first element at or after `from` (a ";" list).
+std::vector<std::string> animate_values(const std::string& svg, std::size_t from, const std::string& attr) {
+  std::size_t a = svg.find("attributeName=\"" + attr + "\"", from);
+  std::size_t v = svg.find("values=\"", a);
+  std::string list = svg.substr(v + 8, svg.find('"', v + 8) - v - 8);
+  std::vector<std::string> out;
+  for (std::size_t b = 0, e; b <= list.size(); b = e + 1) {
+    e = std::min(list.find(';', b), list.size());
+    out.push_back(list.substr(b, e - b));
+  }
+  return out;
+}
+
+/// The world-frame animation of a gait (issue 19 item 6): in every frame, every
+/// finger shown touches the body's boundary there (the pixels are rounded to
+/// 0.01, so within 0.02 px), and the body is rigid (its side lengths equal the
+/// first frame's within the same rounding). Exact arithmetic on the decimals.
+void expect_fingers_on_the_body(const std::string& svg) {
+  using R = dexrot::Rational;
+  auto dec = [](const std::string& t) { return dexrot::parse_rational<R>(t); };
+  auto point = [&](const std::string& xy) {
+    std::size_t c = xy.find(',');
+    return std::make_pair(dec(xy.substr(0, c)), dec(xy.substr(c + 1)));
+  };
+  std::size_t at = svg.find("class=\"anim-body\"");
+  ASSERT_NE(at, std::string::npos) << "no animation";
+  std::vector<std::vector<std::pair<R, R>>> frames;
+  for (const auto& f : animate_values(svg, at, "points")) {
+    std::vector<std::pair<R, R>> pts;
+    for (std::size_t b = 0, e; b < f.size(); b = e + 1) {
+      e = std::min(f.find(' ', b), f.size());
+      pts.push_back(point(f.substr(b, e - b)));
+    }
+    frames.push_back(pts);
+  }
+  ASSERT_GT(frames.size(), 8u);
+  const R tol(2, 100);
+  auto len2 = [](const std::pair<R, R>& a, const std::pair<R, R>& b) {
+    R dx = b.first - a.first, dy = b.second - a.second;
+    return R(dx * dx + dy * dy);
+  };
+  for (const auto& f : frames)
+    for (std::size_t e = 0; e < f.size(); ++e) {
+      // |sqrt(l) - sqrt(l0)| <= 2 tol  <=>  (l - l0)^2 <= 4 tol^2 (sqrt(l) + sqrt(l0))^2 <= 8 tol^2 (l + l0)... checked as
+      // |l - l0| <= 4 tol (sqrt(l) + sqrt(l0)) with sqrt bounded by l + 1.
+      R l = len2(f[e], f[(e + 1) % f.size()]), l0 = len2(frames[0][e], frames[0][(e + 1) % f.size()]);
+      R d = l - l0;
+      EXPECT_LE(R(d < 0 ? R(-d) : d), R(R(4) * tol * (l + l0 + R(2)))) << "body not rigid";
+    }
+  std::size_t shown = 0;
+  // The hand holds: between two frames at most one finger that touches in both moves (the pusher); the
+  // fixed ones stay where they are, across a hand-over too (a wrong world pose would move them).
+  std::vector<std::size_t> moved(frames.size(), 0);
+  for (std::size_t g = svg.find("class=\"anim-finger\""); g != std::string::npos; g = svg.find("class=\"anim-finger\"", g + 1)) {
+    auto vis = animate_values(svg, g, "opacity"), cx = animate_values(svg, g, "cx"), cy = animate_values(svg, g, "cy");
+    for (std::size_t i = 0; i + 1 < frames.size() && vis.size() == frames.size(); ++i)
+      if (vis[i] == "1" && vis[i + 1] == "1") {
+        R dx = dec(cx[i + 1]) - dec(cx[i]), dy = dec(cy[i + 1]) - dec(cy[i]);
+        if (R(dx * dx + dy * dy) > R(4) * tol * tol) ++moved[i];
+      }
+    ASSERT_EQ(vis.size(), frames.size());
+    ASSERT_EQ(cx.size(), frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (vis[i] != "1") continue;
+      ++shown;
+      R x = dec(cx[i]), y = dec(cy[i]);
+      bool on = false;  // distance to some side's line <= tol, and within the side's extent (+ tol)
+      const auto& f = frames[i];
+      for (std::size_t e = 0; e < f.size() && !on; ++e) {
+        const auto &a = f[e], &b = f[(e + 1) % f.size()];
+        R dx = b.first - a.first, dy = b.second - a.second, l2 = R(dx * dx + dy * dy);
+        R cross = dx * (y - a.second) - dy * (x - a.first), along = dx * (x - a.first) + dy * (y - a.second);
+        on = cross * cross <= tol * tol * l2 * R(4) && along >= R(-R(2) * tol * l2) && along <= l2 + R(2) * tol * l2;
+      }
+      EXPECT_TRUE(on) << "frame " << i << ": a finger at (" << cx[i] << ", " << cy[i] << ") off the body";
+    }
+  }
+  EXPECT_GT(shown, 3 * frames.size() / 2) << "three fingers touch in each frame";
+  for (std::size_t i = 0; i < moved.size(); ++i) EXPECT_LE(moved[i], 1u) << "frames " << i << " -> " << i + 1;
+}
+
+TEST(Draw, GaitWorldFrameAnimatesTheBodyInAFixedHand) {
+  // The 13-14-15 triangle (rational lengths), 12 blocked steps.
+  json q = json::parse(R"({"op":"gait","polygon":[[0,0],[14,0],[5,12]],"edges":[0,2,1],"P":[7,0],"Q":["5/2",6],
+                           "angle":{"turns":3,"z":[1,0]},"mode":"robust","max_steps":40})");
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "world frame, steps 0.."));
+  expect_fingers_on_the_body(svg);
+  // A slip gait (rational poses just short of irrational events).
+  json s = json::parse(R"({"op":"gait","polygon":[["-2","5"],["-5","-2"],["0","-6"]],"edges":[0,1,2],"P":["-41/10","1/10"],
+                           "Q":["-9/4","-21/5"],"angle":{"t":"1"},"mode":"slip","max_steps":12})");
+  svg = draw_svg(s);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "mode = slip"));
+  expect_fingers_on_the_body(svg);
+}
+
+TEST(Draw, GaitOnIrrationalLengthsIsDrawnFromTheField) {
+  // (0,0),(7,0),(2,5): lengths 7, 5 sqrt 2, sqrt 29; a start inside W_inf of (0, 1, 2) (the midpoint of e1):
+  // the robust gait runs in the field of the lengths (gait_field.hpp); 12 blocked steps, and the body is back
+  // at its start pose (two reflection laps).
+  json q = json::parse(R"({"op":"gait","polygon":[[0,0],[7,0],[2,5]],"edges":[1,2,0],"P":["9/2","5/2"],
+                           "Q":["43/29","215/58"],"angle":{"turns":-2,"z":[1,0]},"mode":"robust","max_steps":40})");
+  std::string svg = draw_svg(q);
+  EXPECT_TRUE(well_formed(svg));
+  EXPECT_TRUE(has(svg, "irrational edge lengths"));
+  EXPECT_TRUE(has(svg, "sqrt(29)"));  // exact values printed
+  EXPECT_TRUE(has(svg, "body pose after step 11 = rotation (1, 0), translation (0, 0)"));
+  expect_fingers_on_the_body(svg);
+}
+
 TEST(Draw, DecidePrintsTheCycle) {
   json q = {{"op", "decide"}, {"polygon", json::parse(R"([["-1", "0"], ["1", "-4"], ["4", "-2"], ["0", "0"]])")}};
   std::string svg = draw_svg(q);

@@ -9,7 +9,9 @@
 #include "dexrot/polygon.hpp"
 #include "dexrot/pose.hpp"
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +31,24 @@ struct Prim {
   std::string anchor = "start";
 };
 
+/// One frame of an animated panel (world coordinates): the body's vertices and
+/// the fingers f0..f3 (nullopt: not touching, e.g. the free finger).
+struct AnimationFrame {
+  std::vector<V> body;
+  std::array<std::optional<V>, 4> fingers;
+  std::string caption;
+};
+
+/// A panel's animation (SVG SMIL, played in a loop): equally spaced frames.
+struct Animation {
+  std::vector<AnimationFrame> frames;
+  Q seconds_per_frame{1, 5};
+};
+
 struct Panel {
   std::vector<Prim> prims;
+  std::optional<Animation> animation;  // drawn over the prims
+  bool own_box = false;                // keeps its own view when the picture shares one box
   std::vector<V> fit;   // points the view must show
   std::vector<V> soft;  // points shown when not too far from the fitted ones
   std::vector<std::string> caption;

@@ -94,6 +94,13 @@ const char* css = R"(
   .pt-C { fill: #7a4b00; }
   .pt-r1 { fill: #e6550d; } .pt-r2 { fill: #3182bd; } .pt-r3 { fill: #31a354; }
   .pt-start { fill: #fff; stroke: #888; stroke-width: 1.5; }
+  .world-start { fill: none; stroke: #555; stroke-width: 1.5; stroke-dasharray: 6 4; }
+  .world-step { fill: none; stroke: #9aa7b8; stroke-width: 1; }
+  .world-end { fill: #eef1f5; stroke: #222; stroke-width: 2; opacity: 0.85; }
+  .pt-world { fill: #d62728; opacity: 0.35; }
+  .anim-body { fill: #ffd27f; stroke: #7a4b00; stroke-width: 2; opacity: 0.75; }
+  .pt-anim { fill: #1f4fb4; }
+  .anim-caption { font: 12px sans-serif; fill: #1f4fb4; }
   .wset { fill: none; stroke-width: 6; stroke-linecap: butt; }
   .wpoint { fill: none; stroke-width: 9; stroke-linecap: round; }
   .invariant { fill: none; stroke: #ffc400; stroke-width: 16; stroke-linecap: butt; opacity: 0.6; }
@@ -110,6 +117,83 @@ const char* markers = R"(  <defs>
     <marker id="arrow-purple" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="7" markerHeight="7" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="#6a3d9a"/></marker>
   </defs>
 )";
+
+/// A panel's animation as SMIL: the body's outline (its points animated), each
+/// finger a dot whose position and visibility follow the frames, and the
+/// step's caption. Frames are equally spaced; the loop repeats.
+void render_animation(std::ostringstream& o, const Animation& a, const Frame& f, const Rect& r) {
+  const std::size_t n = a.frames.size();
+  if (n == 0) return;
+  const Q total = a.seconds_per_frame * Q(static_cast<long>(n));
+  const std::string dur = num(total) + "s";
+  auto key_times = [&]() {  // discrete animations: value i holds from i/n
+    std::string k;
+    for (std::size_t i = 0; i < n; ++i) k += (i ? ";" : "") + num(Q(static_cast<long>(i), static_cast<long>(n)));
+    return k;
+  };
+  auto points = [&](const AnimationFrame& fr) {
+    std::string p;
+    for (std::size_t i = 0; i < fr.body.size(); ++i) p += (i ? " " : "") + xy(f.px(fr.body[i]));
+    return p;
+  };
+  std::string values;
+  for (std::size_t i = 0; i < n; ++i) values += (i ? ";" : "") + points(a.frames[i]);
+  o << "    <polygon class=\"anim-body\" points=\"" << points(a.frames[0]) << "\">"
+    << "<animate attributeName=\"points\" dur=\"" << dur << "\" repeatCount=\"indefinite\" values=\"" << values
+    << "\"/></polygon>\n";
+  for (std::size_t finger = 0; finger < 4; ++finger) {
+    // A finger not touching keeps the position it will touch next (it moves while hidden).
+    std::vector<std::optional<V>> at(n);
+    std::optional<V> next;
+    for (std::size_t i = n; i-- > 0;) {
+      if (a.frames[i].fingers[finger]) next = f.px(*a.frames[i].fingers[finger]);
+      at[i] = next;
+    }
+    std::optional<V> last;
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (a.frames[i].fingers[finger]) last = f.px(*a.frames[i].fingers[finger]), any = true;
+      else if (!at[i]) at[i] = last;
+    }
+    if (!any) continue;
+    std::string cx, cy, lx, ly, vis;
+    for (std::size_t i = 0; i < n; ++i) {
+      const V& p = *at[i];
+      const std::string sep = i ? ";" : "";
+      cx += sep + num(p.x);
+      cy += sep + num(p.y);
+      lx += sep + num(p.x + Q(9));
+      ly += sep + num(p.y - Q(9));
+      vis += sep + (a.frames[i].fingers[finger] ? "1" : "0");
+    }
+    const std::string anim_attr = "dur=\"" + dur + "\" repeatCount=\"indefinite\"";
+    const std::string shown = "<animate attributeName=\"opacity\" " + anim_attr + " calcMode=\"discrete\" keyTimes=\"" +
+                              key_times() + "\" values=\"" + vis + "\"/>";
+    o << "    <g class=\"anim-finger\">" << shown << "<circle class=\"pt-anim\" r=\"5\" cx=\"" << num(at[0]->x)
+      << "\" cy=\"" << num(at[0]->y) << "\"><animate attributeName=\"cx\" " << anim_attr << " values=\"" << cx
+      << "\"/><animate attributeName=\"cy\" " << anim_attr << " values=\"" << cy << "\"/></circle>"
+      << "<text class=\"ptlabel\" x=\"" << num(at[0]->x + Q(9)) << "\" y=\"" << num(at[0]->y - Q(9))
+      << "\">f" << finger << "<animate attributeName=\"x\" " << anim_attr << " values=\"" << lx
+      << "\"/><animate attributeName=\"y\" " << anim_attr << " values=\"" << ly << "\"/></text></g>\n";
+  }
+  // The caption of the frame's step, bottom left of the panel.
+  std::vector<std::pair<std::string, std::string>> captions;  // caption, visibility values
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string& c = a.frames[i].caption;
+    auto it = std::find_if(captions.begin(), captions.end(), [&](const auto& x) { return x.first == c; });
+    if (it == captions.end()) {
+      captions.push_back({c, std::string()});
+      it = captions.end() - 1;
+    }
+  }
+  for (auto& [c, vis] : captions)
+    for (std::size_t i = 0; i < n; ++i) vis += std::string(i ? ";" : "") + (a.frames[i].caption == c ? "1" : "0");
+  for (const auto& [c, vis] : captions)
+    o << "    <text class=\"anim-caption\" x=\"" << num(r.x0 + Q(8)) << "\" y=\"" << num(r.y1 - Q(10))
+      << "\" opacity=\"0\">" << xml_escape(c) << "<animate attributeName=\"opacity\" dur=\"" << dur
+      << "\" repeatCount=\"indefinite\" calcMode=\"discrete\" keyTimes=\"" << key_times() << "\" values=\"" << vis
+      << "\"/></text>\n";
+}
 
 /// Renders one panel's primitives; appends the labels of points outside the view to `outside`.
 void render_panel(std::ostringstream& o, const Panel& p, const Frame& f, int id, std::vector<std::string>& outside) {
@@ -279,6 +363,7 @@ void render_panel(std::ostringstream& o, const Panel& p, const Frame& f, int id,
     o << "    <text class=\"" << cls << "\" x=\"" << num(c.x + Q(best->dx)) << "\" y=\"" << num(c.y + Q(best->dy))
       << "\" text-anchor=\"" << best->anchor << "\">" << xml_escape(text) << "</text>\n";
   }
+  if (p.animation) render_animation(o, *p.animation, f, r);
   o << "  </g>\n";
 }
 
@@ -304,11 +389,13 @@ std::string render(Picture& pic) {
   if (pic.shared_box) {
     Box all;
     for (const auto& p : pic.panels) {
+      if (p.own_box) continue;
       Box b = view_box(p);
       all.add({b.xmin, b.ymin});
       all.add({b.xmax, b.ymax});
     }
-    for (auto& b : boxes) b = all;
+    for (std::size_t a = 0; a < boxes.size(); ++a)
+      if (!pic.panels[a].own_box && !all.empty) boxes[a] = all;
   }
   Q pw = pic.panel_w, ph = pw;
   if (pic.panels.size() == 1) {
