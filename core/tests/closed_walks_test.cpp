@@ -125,4 +125,60 @@ TYPED_TEST(ClosedWalksTest, T_corrected_simple_cycle_Enumeration) {
   }
 }
 
+// MODEL.md section 14, Theorem B's hypothesis: the strongly connected
+// components of the positive-length links. A triangle's two 3-cycles are
+// node-disjoint; the quadrilateral below has two containing triangles sharing
+// a pair of edges (two reflection 3-cycles through shared nodes and their
+// 6-cycle): a component with several cycles; the 2 x 1 rectangle's two
+// 4-cycles (one per sense) are disjoint.
+TYPED_TEST(ClosedWalksTest, T_corrected_simple_cycle_CycleStructure) {
+  using FT = TypeParam;
+  CycleStructure tri = cycle_structure(StepGraph<FT>(poly<FT>({{0, 0}, {3, 0}, {0, 4}})));
+  EXPECT_TRUE(tri.node_disjoint);
+  EXPECT_EQ(tri.cyclic_components, 2u);
+  EXPECT_EQ(tri.rich_components, 0u);
+  CycleStructure quad = cycle_structure(StepGraph<FT>(poly<FT>({{0, 0}, {6, 0}, {1, 9}, {-6, 4}})));
+  EXPECT_FALSE(quad.node_disjoint);
+  EXPECT_EQ(quad.rich_components, 2u);
+  CycleStructure rect = cycle_structure(StepGraph<FT>(poly<FT>({{0, 0}, {2, 0}, {2, 1}, {0, 1}})));
+  EXPECT_TRUE(rect.node_disjoint);
+  EXPECT_GE(rect.cyclic_components, 1u);
+}
+
+// Theorem A's construction: the orbit of a point of W_inf that always steps
+// into W_inf repeats a state; on the 3-4-5 triangle (W_inf = (1, 3) on e1 of
+// (0, 1, 2), a reflection lap about 2) the start 3/2 returns after two laps
+// (6 steps, identity lap) and the centre 2 after one (a reflection fixing it).
+// closed_walk recomputes the lap of a given walk.
+TYPED_TEST(ClosedWalksTest, T_corrected_closed_walk_OrbitRepeats) {
+  using FT = TypeParam;
+  StepGraph<FT> g(poly<FT>({{0, 0}, {3, 0}, {0, 4}}));
+  auto res = survive(g);
+  ASSERT_EQ(res.verdict, RobustVerdict::robust);
+  ASSERT_TRUE(res.fixpoint);
+  auto a = g.index({0, 1, 2});
+  ASSERT_TRUE(a.has_value());
+  std::size_t steps = 0;
+  auto w = orbit_walk(g, res.W.back(), *a, RootSpan<FT>(FT(3, 2)), 100, &steps);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->links.size(), 6u);
+  EXPECT_EQ(steps, 6u);
+  EXPECT_EQ(w->kind(), LapKind::identity);
+  EXPECT_TRUE(w->positive_length);
+  auto c = orbit_walk(g, res.W.back(), *a, RootSpan<FT>(FT(2)), 100);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->links.size(), 3u);
+  EXPECT_EQ(c->kind(), LapKind::reflection);
+  EXPECT_EQ(c->invariant, iv<FT>(1, false, 3, false));
+  ClosedWalk<FT> again = closed_walk(g, c->start, c->links);
+  EXPECT_EQ(again.lap, c->lap);
+  EXPECT_EQ(again.domain, c->domain);
+  // A point outside W_inf (here 1, its end) has no step into W_inf for ever: no walk.
+  EXPECT_FALSE(orbit_walk(g, res.W.back(), *a, RootSpan<FT>(FT(1)), 100).has_value());
+  // The rectangle is not robust: its W_inf is empty, so no start has an orbit.
+  StepGraph<FT> r(poly<FT>({{0, 0}, {2, 0}, {2, 1}, {0, 1}}));
+  auto rr = survive(r);
+  EXPECT_EQ(rr.verdict, RobustVerdict::not_robust);
+}
+
 }  // namespace

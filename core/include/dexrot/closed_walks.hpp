@@ -32,6 +32,9 @@
 #include "dexrot/survival.hpp"
 
 #include <functional>
+#include <map>
+#include <optional>
+#include <string>
 
 namespace dexrot {
 
@@ -189,6 +192,140 @@ bool for_each_closed_walk(const StepGraph<FT>& g, const WalkSearch<FT>& opt, Vis
     on_path[s] = false;
   }
   return !out_of_budget;
+}
+
+/// The closed walk `links` at node `start` (each link starting where the last
+/// ended): its lap, lap domain and invariant interval.
+template <class FT>
+ClosedWalk<FT> closed_walk(const StepGraph<FT>& g, std::size_t start, const std::vector<std::size_t>& links) {
+  const IntervalOps<FT> iops(g.basis());
+  Isometry<FT> f{Sign::positive, {}};
+  Interval<FT> dom = Interval<FT>::everything();
+  for (std::size_t li : links) {
+    dom = iops.intersect(dom, iops.image(g.links()[li].domain, f.inverse()));
+    f = then(f, g.links()[li].map);
+  }
+  ClosedWalk<FT> w;
+  w.start = start;
+  w.links = links;
+  w.lap = f;
+  w.domain = dom;
+  if (iops.is_empty(dom)) return w;
+  w.invariant = lap_invariant(iops, f, dom);
+  w.positive_length = !iops.is_empty(w.invariant) && iops.has_length(w.invariant);
+  return w;
+}
+
+/// The cycle structure behind MODEL.md section 14's Theorem B: the strongly
+/// connected components of the links whose domain has positive length. When
+/// every component is one simple cycle or has none (`node_disjoint`: no node
+/// lies on two simple cycles), robust iff some simple cycle certifies.
+struct CycleStructure {
+  bool node_disjoint = true;
+  std::size_t cyclic_components = 0;  ///< components holding a cycle
+  std::size_t rich_components = 0;    ///< ... holding more links than nodes (several cycles)
+};
+
+template <class FT>
+CycleStructure cycle_structure(const StepGraph<FT>& g) {
+  const IntervalOps<FT> iops(g.basis());
+  const std::size_t N = g.nodes().size();
+  std::vector<std::vector<std::size_t>> out(N), in(N);
+  for (std::size_t a = 0; a < N; ++a)
+    for (std::size_t li : g.nodes()[a].out)
+      if (iops.has_length(g.links()[li].domain)) {
+        out[a].push_back(g.target(li));
+        in[g.target(li)].push_back(a);
+      }
+  // Kosaraju, iterative (n^3 nodes: no recursion): finishing order on `out`, then components on `in`.
+  std::vector<std::size_t> order;
+  std::vector<char> seen(N, 0);
+  for (std::size_t r = 0; r < N; ++r) {
+    if (seen[r]) continue;
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{r, 0}};
+    seen[r] = 1;
+    while (!stack.empty()) {
+      auto& [v, i] = stack.back();
+      if (i < out[v].size()) {
+        std::size_t w = out[v][i++];
+        if (!seen[w]) {
+          seen[w] = 1;
+          stack.push_back({w, 0});
+        }
+      } else {
+        order.push_back(v);
+        stack.pop_back();
+      }
+    }
+  }
+  std::vector<std::size_t> comp(N, N);
+  std::size_t count = 0;
+  for (std::size_t k = N; k-- > 0;) {
+    const std::size_t r = order[k];
+    if (comp[r] != N) continue;
+    std::vector<std::size_t> stack{r};
+    comp[r] = count;
+    while (!stack.empty()) {
+      std::size_t v = stack.back();
+      stack.pop_back();
+      for (std::size_t w : in[v])
+        if (comp[w] == N) {
+          comp[w] = count;
+          stack.push_back(w);
+        }
+    }
+    ++count;
+  }
+  std::vector<std::size_t> nodes(count, 0), links(count, 0);
+  for (std::size_t a = 0; a < N; ++a) {
+    ++nodes[comp[a]];
+    for (std::size_t b : out[a])
+      if (comp[b] == comp[a]) ++links[comp[a]];
+  }
+  CycleStructure cs;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (links[c] == 0) continue;  // one node, no link inside (a link never returns to its node)
+    ++cs.cyclic_components;
+    if (links[c] > nodes[c]) {  // strongly connected with more links than nodes: two cycles share a node
+      ++cs.rich_components;
+      cs.node_disjoint = false;
+    }
+  }
+  return cs;
+}
+
+/// Theorem A's construction (MODEL.md section 14): from sigma in W(node), W
+/// post-fixed (e.g. W_inf), take at each state the first valid link (the
+/// choice rule's order) landing in W, until a state (node, position) repeats;
+/// the closed walk between the two visits. nullopt when some state has no
+/// such link (W is not post-fixed there) or after max_steps steps.
+template <class FT>
+std::optional<ClosedWalk<FT>> orbit_walk(const StepGraph<FT>& g, const std::vector<IntervalSet<FT>>& W, std::size_t node,
+                                         RootSpan<FT> sigma, std::size_t max_steps, std::size_t* steps = nullptr) {
+  SetOps<FT> ops = g.ops();
+  const IntervalOps<FT> iops(g.basis());
+  std::map<std::pair<std::size_t, std::string>, std::size_t> visited;  // state -> time
+  std::vector<std::size_t> links;
+  for (std::size_t t = 0; t <= max_steps; ++t) {
+    auto [it, fresh] = visited.emplace(std::make_pair(node, sigma.text(g.basis())), t);
+    if (!fresh) {
+      if (steps) *steps = t;
+      return closed_walk(g, node, std::vector<std::size_t>(links.begin() + static_cast<std::ptrdiff_t>(it->second), links.end()));
+    }
+    std::optional<std::size_t> next;
+    for (std::size_t li : g.nodes()[node].out) {
+      const StepLink<FT>& L = g.links()[li];
+      if (iops.contains(L.domain, sigma) && ops.contains(W[g.target(li)], L.map(sigma))) {
+        next = li;
+        break;
+      }
+    }
+    if (!next) return std::nullopt;
+    links.push_back(*next);
+    sigma = g.links()[*next].map(sigma);
+    node = g.target(*next);
+  }
+  return std::nullopt;
 }
 
 /// The first closed walk (nodes may repeat) of at most max_links links with

@@ -136,6 +136,82 @@ Outcome check_corrected(const json& q) {
   Outcome o = d.outcome(certified == d.robust());
   o.tags.push_back(d.robust() ? "robust" : "not robust");
   if (certified) o.tags.push_back(d.res.cycle->lap.slope == Sign::positive ? "identity lap" : "reflection lap");
+  // Which cases the proof covers (MODEL.md section 14): Theorem B when no node
+  // lies on two simple cycles; the rest is the open case, tested only.
+  const CycleStructure cs = cycle_structure(d.g);
+  o.tags.push_back(cs.node_disjoint ? "proved (Theorem B: cycles node-disjoint)"
+                                    : "open case (a component with several cycles)");
+  return o;
+}
+
+/// T.corrected [closed_walk]: on polygons whose edge lengths are commensurable
+/// (one square class), robust iff some closed walk of valid steps (nodes may
+/// repeat) has an invariant interval of positive length. Proved (MODEL.md
+/// section 14, Theorem A); checked here by its construction: from points of
+/// a component of W_inf, the orbit that always steps into W_inf repeats a
+/// state, and the closed walk between the repetitions must certify; not
+/// robust: no closed walk of at most 2 N links certifies.
+Outcome check_closed_walk(const json& q) {
+  Decided d(q);
+  if (!d.decided()) return d.undecided();
+  if (!d.g.lengths().one_class()) return not_met("edge lengths not commensurable (Theorem A needs one square class)");
+  const IntervalOps<Q> iops(d.g.basis());
+  if (!d.robust()) {
+    bool complete = false;
+    auto w = find_walk_certificate(d.g, 2 * d.g.nodes().size(), 200000, &complete);
+    Outcome o = d.outcome(!w.has_value());
+    o.tags.push_back("not robust");
+    o.tags.push_back(complete ? "not robust: every closed walk up to 2N links tried" : "not robust: walk search budget");
+    return o;
+  }
+  if (!d.res.fixpoint) return not_met("robust by a cycle certificate before the fixpoint (W_inf not computed)");
+  const auto& Winf = d.res.W.back();
+  constexpr std::size_t max_orbit = 20000;
+  std::size_t tried = 0, repeated = 0;
+  for (std::size_t a = 0; a < d.g.nodes().size(); ++a)
+    for (const auto& I : Winf[a].parts) {
+      if (!iops.has_length(I)) continue;
+      // Points at fractions k / (m + 1) of the component (Theorem A takes a
+      // generic one; a rational one that meets a domain end gives a walk that
+      // may not certify, so several are tried).
+      for (long m : {2L, 3L, 5L, 7L})
+        for (long k = 1; k <= m; ++k) {
+          RootSpan<Q> sigma = I.lo.x + Q(k, m + 1) * (I.hi.x - I.lo.x);
+          ++tried;
+          std::size_t steps = 0;
+          auto w = orbit_walk(d.g, Winf, a, sigma, max_orbit, &steps);
+          if (!w) continue;
+          ++repeated;
+          if (!w->positive_length) continue;
+          // The walk: a simple cycle, a power of one (a reflection lap taken twice), or several cycles combined.
+          const std::vector<std::size_t>& L = w->links;
+          std::size_t period = L.size();
+          for (std::size_t p = 1; p < L.size(); ++p)
+            if (L.size() % p == 0 && std::equal(L.begin() + static_cast<std::ptrdiff_t>(p), L.end(), L.begin())) {
+              period = p;
+              break;
+            }
+          std::vector<std::size_t> seen;
+          bool simple = true;
+          std::size_t at = w->start;
+          for (std::size_t i = 0; i < period; ++i) {
+            simple = simple && std::find(seen.begin(), seen.end(), at) == seen.end();
+            seen.push_back(at);
+            at = d.g.target(L[i]);
+          }
+          Outcome o = d.outcome(true);
+          o.tags.push_back("robust");
+          o.tags.push_back(!simple ? "robust: the orbit closes on a walk of several cycles"
+                           : period == L.size() ? "robust: the orbit closes on a simple cycle"
+                                                : "robust: the orbit closes on a power of a simple cycle");
+          o.tags.push_back(w->lap.slope == Sign::positive ? "identity lap" : "reflection lap");
+          return o;
+        }
+    }
+  Outcome o = d.outcome(false);
+  o.tags.push_back("robust");
+  o.witness["orbit_starts_tried"] = tried;
+  o.witness["orbits_repeated"] = repeated;
   return o;
 }
 
@@ -610,6 +686,13 @@ std::vector<Claim> robust_claims() {
                "lap map is the identity on a domain of positive length, or a reflection centred inside its domain",
                "robust", E::to_find_out, robust_query, check_corrected, {"robust", "not robust"}});
   c.back().headline = "dexrot's corrected statement";
+  c.back().assesses_degeneracy = true;
+  c.push_back({"T.corrected", "closed_walk",
+               "on polygons whose edge lengths are commensurable: robust iff some closed walk of valid steps (nodes may "
+               "repeat) has an invariant interval of positive length (proved, MODEL.md section 14, Theorem A; checked "
+               "by its construction: the orbit that always steps into W_inf repeats a state and the walk between "
+               "certifies)",
+               "robust", E::to_find_out, robust_query, check_closed_walk, {"robust", "not robust"}});
   c.back().assesses_degeneracy = true;
   c.push_back({"T.corrected", "post_fixed",
                "robust iff some K (per node a finite union of intervals) of positive length satisfies K subset F(K), F "
