@@ -31,7 +31,11 @@
 # DEXROT_FUZZ_BUILD=build/fuzz-volume (preset fuzz-volume: -O2 and the
 # undefined-behaviour sanitizer only, for long runs: ASan's allocator made the
 # claims harnesses 9x slower; replay its corpus in build/fuzz afterwards,
-# `tools/fuzz.sh reproduce H build/fuzz-volume/work/H/*`, fuzz/README.md).
+# `tools/fuzz.sh reproduce H build/fuzz-volume/work/H/*`, fuzz/README.md), or
+# DEXROT_FUZZ_BUILD=build/fuzz-fast (preset fuzz-fast: -O2, no sanitizer and
+# no comparison tracing, about 1.6x the executions of fuzz-volume on
+# claims_robust; its findings are the harnesses' own checks, so replay its
+# corpus under the sanitizers too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -65,10 +69,10 @@ option_value() {  # option_value H KEY
 }
 
 # build_targets T...: these targets, in the preset's tree (build/fuzz,
-# build/fuzz-volume) or in a tree the caller configured.
+# build/fuzz-volume, build/fuzz-fast) or in a tree the caller configured.
 build_targets() {
   command -v clang++ >/dev/null || die "clang++ not found (tools/setup.sh installs clang and libclang-rt-14-dev)"
-  if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ]; then
+  if [ "$BUILD" = "$ROOT/build/fuzz" ] || [ "$BUILD" = "$ROOT/build/fuzz-volume" ] || [ "$BUILD" = "$ROOT/build/fuzz-fast" ]; then
     local preset
     preset=$(basename "$BUILD")
     cmake --preset "$preset" >/dev/null

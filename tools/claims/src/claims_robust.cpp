@@ -683,7 +683,9 @@ std::vector<Claim> robust_claims() {
   c.back().assesses_degeneracy = true;
   c.push_back({"T.corrected", "simple_cycle",
                "robust iff some simple cycle of valid Lemma 5 steps has an invariant interval of positive length: its "
-               "lap map is the identity on a domain of positive length, or a reflection centred inside its domain",
+               "lap map is the identity on a domain of positive length, or a reflection centred inside its domain "
+               "(proved when no node lies on two simple cycles, MODEL.md section 14 Theorem B: each case is tagged "
+               "proved or open)",
                "robust", E::to_find_out, robust_query, check_corrected, {"robust", "not robust"}});
   c.back().headline = "dexrot's corrected statement";
   c.back().assesses_degeneracy = true;
