@@ -62,6 +62,7 @@ std::vector<Family> families() {
       {"quadrilateral", [](Source& s) { return gen_hull_polygon(s, 4, 8); }},
       {"cut_quadrilateral", [](Source& s) { return gen_multi_cycle(s); }},
       {"opposite_drift", [](Source& s) { return gen_opposite_drift(s); }},
+      {"cone", [](Source& s) { return gen_cone(s); }},
       {"quadrilateral_wide", [](Source& s) { return gen_hull_polygon(s, 4, 40); }},
       {"pentagon", [](Source& s) { return gen_hull_polygon(s, 6, 30); }},
       {"pythagorean", [](Source& s) { return gen_pythagorean_polygon(s, 8); }},

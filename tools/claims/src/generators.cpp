@@ -318,6 +318,30 @@ std::vector<Pt> gen_opposite_drift(Source& src) {
   return src.one_in(4) ? gen_near_tangential(src, src.coin(), 5, 6) : gen_near_tangential(src, false, 4, 4);
 }
 
+std::vector<Pt> gen_cone(Source& src) {
+  // A sharp corner B = (0, 0) (its edges along rays of slopes -s2/20 and s1/20) and
+  // a far side of 2..5 edges bulging away from B: many edge lines k bound a containing
+  // triangle with the two edges at B, so many reflection cycles meet at that junction
+  // (T.corrected's open case: a component with several cycles). The hull keeps it convex.
+  using K = CGAL::Simple_cartesian<Q>;
+  const std::int64_t L = 20 + src.range(0, 40);
+  const std::int64_t s1 = 2 + src.range(0, 28), s2 = 2 + src.range(0, 28);
+  const std::size_t m = 3 + src.pick(4);  // far vertices
+  std::vector<K::Point_2> pts{K::Point_2(Q(0), Q(0))};
+  for (std::size_t k = 0; k < m; ++k) {
+    Q u = Q(static_cast<long>(2 * k), static_cast<long>(m - 1)) - 1;  // -1 .. 1
+    Q y = u * Q((sign_of(u) == Sign::positive ? s1 : s2) * L, 20);
+    Q bump = Q(1 + src.range(0, 40), 4) * (Q(1) - u * u) * Q(L, 20) + Q(src.range(0, 4), 3);
+    pts.emplace_back(Q(L) + bump, y);
+  }
+  std::vector<K::Point_2> hull;
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+  std::vector<Pt> out;
+  for (const auto& p : hull) out.emplace_back(p.x(), p.y());
+  if (out.size() < 3 || !strictly_convex_ccw(out)) return {Pt(Q(0), Q(0)), Pt(Q(L), Q(-s2)), Pt(Q(L), Q(s1))};
+  return out;
+}
+
 std::vector<Pt> gen_large_coordinates(Source& src) {
   using K = CGAL::Simple_cartesian<Q>;
   const std::int64_t C = power_of_ten(6 + static_cast<int>(src.range(0, 6)));

@@ -97,6 +97,11 @@ std::vector<Pt> gen_multi_cycle(Source& src);
 /// in four; the two triangles through a node compose to a small translation)
 /// and near-tangential pentagons and hexagons (half centrally symmetric).
 std::vector<Pt> gen_opposite_drift(Source& src);
+/// A "cone": a sharp corner and a far side of several
+/// edges facing it, so that several containing triangles (the corner's two edges and a far one) meet at
+/// one junction (the corrected-theorem search's family `cone`; not in
+/// gen_rational_polygon, so verify's cases are unchanged).
+std::vector<Pt> gen_cone(Source& src);
 
 /// Hulls of 3..8 integer points with coordinates up to 10^k, k in 6..12.
 std::vector<Pt> gen_large_coordinates(Source& src);
