@@ -35,6 +35,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace dexrot {
 
@@ -129,6 +130,23 @@ std::vector<IntervalSet<FT>> walk_orbit(const StepGraph<FT>& g, const ClosedWalk
   return K;
 }
 
+namespace detail {
+/// A closed walk at `start` from its lap and lap domain: its invariant interval.
+template <class FT>
+ClosedWalk<FT> make_closed_walk(const IntervalOps<FT>& iops, std::size_t start, std::vector<std::size_t> links,
+                                const Isometry<FT>& lap, const Interval<FT>& domain) {
+  ClosedWalk<FT> w;
+  w.start = start;
+  w.links = std::move(links);
+  w.lap = lap;
+  w.domain = domain;
+  if (iops.is_empty(domain)) return w;
+  w.invariant = lap_invariant(iops, lap, domain);
+  w.positive_length = !iops.is_empty(w.invariant) && iops.has_length(w.invariant);
+  return w;
+}
+}  // namespace detail
+
 /// Depth-first enumeration of closed walks at each start node of at most
 /// `max_links` links whose lap domain has positive length. `simple`: no node
 /// twice (each simple cycle once per node on it, at that node: `rooted_once`
@@ -169,14 +187,8 @@ bool for_each_closed_walk(const StepGraph<FT>& g, const WalkSearch<FT>& opt, Vis
             Isometry<FT> f = then(to_here, L.map);
             path.push_back(li);
             if (b == s) {
-              ClosedWalk<FT> w;
-              w.start = s;
-              w.links = path;
-              w.lap = f;
-              w.domain = d2;
-              w.invariant = lap_invariant(iops, f, d2);
-              w.positive_length = !iops.is_empty(w.invariant) && iops.has_length(w.invariant);
-              stop = visit(static_cast<const ClosedWalk<FT>&>(w));
+              const ClosedWalk<FT> w = detail::make_closed_walk(iops, s, path, f, d2);
+              stop = visit(w);
             }
             if (!stop && path.size() < max_links && (b != s || !opt.simple)) {
               on_path[b] = true;
@@ -205,15 +217,7 @@ ClosedWalk<FT> closed_walk(const StepGraph<FT>& g, std::size_t start, const std:
     dom = iops.intersect(dom, iops.image(g.links()[li].domain, f.inverse()));
     f = then(f, g.links()[li].map);
   }
-  ClosedWalk<FT> w;
-  w.start = start;
-  w.links = links;
-  w.lap = f;
-  w.domain = dom;
-  if (iops.is_empty(dom)) return w;
-  w.invariant = lap_invariant(iops, f, dom);
-  w.positive_length = !iops.is_empty(w.invariant) && iops.has_length(w.invariant);
-  return w;
+  return detail::make_closed_walk(iops, start, links, f, dom);
 }
 
 /// The cycle structure behind MODEL.md section 14's Theorem B: the strongly
@@ -313,16 +317,19 @@ std::optional<ClosedWalk<FT>> orbit_walk(const StepGraph<FT>& g, const std::vect
       return closed_walk(g, node, std::vector<std::size_t>(links.begin() + static_cast<std::ptrdiff_t>(it->second), links.end()));
     }
     std::optional<std::size_t> next;
+    RootSpan<FT> landed;
     for (std::size_t li : g.nodes()[node].out) {
       const StepLink<FT>& L = g.links()[li];
-      if (iops.contains(L.domain, sigma) && ops.contains(W[g.target(li)], L.map(sigma))) {
+      if (!iops.contains(L.domain, sigma)) continue;
+      landed = L.map(sigma);
+      if (ops.contains(W[g.target(li)], landed)) {
         next = li;
         break;
       }
     }
     if (!next) return std::nullopt;
     links.push_back(*next);
-    sigma = g.links()[*next].map(sigma);
+    sigma = std::move(landed);
     node = g.target(*next);
   }
   return std::nullopt;

@@ -178,8 +178,7 @@ Outcome check_closed_walk(const json& q) {
         for (long k = 1; k <= m; ++k) {
           RootSpan<Q> sigma = I.lo.x + Q(k, m + 1) * (I.hi.x - I.lo.x);
           ++tried;
-          std::size_t steps = 0;
-          auto w = orbit_walk(d.g, Winf, a, sigma, max_orbit, &steps);
+          auto w = orbit_walk(d.g, Winf, a, sigma, max_orbit);
           if (!w) continue;
           ++repeated;
           if (!w->positive_length) continue;

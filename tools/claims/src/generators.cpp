@@ -38,8 +38,19 @@ Q gen_nonzero_half_tangent(Source& src, int max_num, int max_den) {
 
 static std::vector<Pt> unit_right_triangle() { return {Pt(Q(0), Q(0)), Pt(Q(1), Q(0)), Pt(Q(0), Q(1))}; }
 
+using HullKernel = CGAL::Simple_cartesian<Q>;
+
+/// The convex hull of pts (CGAL, counterclockwise), as the generators' points.
+static std::vector<Pt> hull_of(const std::vector<HullKernel::Point_2>& pts) {
+  std::vector<HullKernel::Point_2> hull;
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+  std::vector<Pt> out;
+  for (const auto& p : hull) out.emplace_back(p.x(), p.y());
+  return out;
+}
+
 std::vector<Pt> gen_hull_polygon(Source& src, int max_points, int coord) {
-  using K = CGAL::Simple_cartesian<Q>;
+  using K = HullKernel;
   std::size_t m = 3 + src.pick(static_cast<std::size_t>(max_points - 2));
   std::vector<K::Point_2> pts;
   for (std::size_t a = 0; a < m; ++a) {
@@ -51,11 +62,8 @@ std::vector<Pt> gen_hull_polygon(Source& src, int max_points, int coord) {
   // over a unit right triangle so the simplest instance is that triangle.
   pts[1] = K::Point_2(pts[1].x() + 1, pts[1].y());
   pts[2] = K::Point_2(pts[2].x(), pts[2].y() + 1);
-  std::vector<K::Point_2> hull;
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-  if (hull.size() < 3) return unit_right_triangle();
-  std::vector<Pt> out;
-  for (const auto& p : hull) out.emplace_back(p.x(), p.y());
+  std::vector<Pt> out = hull_of(pts);
+  if (out.size() < 3) return unit_right_triangle();
   return out;
 }
 
@@ -323,7 +331,7 @@ std::vector<Pt> gen_cone(Source& src) {
   // a far side of 2..5 edges bulging away from B: many edge lines k bound a containing
   // triangle with the two edges at B, so many reflection cycles meet at that junction
   // (T.corrected's open case: a component with several cycles). The hull keeps it convex.
-  using K = CGAL::Simple_cartesian<Q>;
+  using K = HullKernel;
   const std::int64_t L = 20 + src.range(0, 40);
   const std::int64_t s1 = 2 + src.range(0, 28), s2 = 2 + src.range(0, 28);
   const std::size_t m = 3 + src.pick(4);  // far vertices
@@ -334,16 +342,13 @@ std::vector<Pt> gen_cone(Source& src) {
     Q bump = Q(1 + src.range(0, 40), 4) * (Q(1) - u * u) * Q(L, 20) + Q(src.range(0, 4), 3);
     pts.emplace_back(Q(L) + bump, y);
   }
-  std::vector<K::Point_2> hull;
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-  std::vector<Pt> out;
-  for (const auto& p : hull) out.emplace_back(p.x(), p.y());
+  std::vector<Pt> out = hull_of(pts);
   if (out.size() < 3 || !strictly_convex_ccw(out)) return {Pt(Q(0), Q(0)), Pt(Q(L), Q(-s2)), Pt(Q(L), Q(s1))};
   return out;
 }
 
 std::vector<Pt> gen_large_coordinates(Source& src) {
-  using K = CGAL::Simple_cartesian<Q>;
+  using K = HullKernel;
   const std::int64_t C = power_of_ten(6 + static_cast<int>(src.range(0, 6)));
   const std::size_t m = 3 + src.pick(6);
   std::vector<K::Point_2> pts;
@@ -351,10 +356,7 @@ std::vector<Pt> gen_large_coordinates(Source& src) {
   // Choice 0 puts every point at -C: spread the first three over a right triangle.
   pts[1] = K::Point_2(pts[1].x() + Q(C), pts[1].y());
   pts[2] = K::Point_2(pts[2].x(), pts[2].y() + Q(C));
-  std::vector<K::Point_2> hull;
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-  std::vector<Pt> out;
-  for (const auto& p : hull) out.emplace_back(p.x(), p.y());
+  std::vector<Pt> out = hull_of(pts);
   if (out.size() < 3 || !strictly_convex_ccw(out)) return {Pt(Q(0), Q(0)), Pt(Q(C), Q(0)), Pt(Q(0), Q(C))};
   return out;
 }

@@ -132,10 +132,11 @@ Picture gait_picture(const ConvexPolygon<FT>& poly, const std::vector<std::size_
 
   // World poses: world[s] maps the body frame at step s's start to the world
   // (world[0] the identity); world[s + 1] = world[s] o motion of step s.
-  std::vector<Rigid<FT>> world{Rigid<FT>{}};
+  std::vector<Rigid<FT>> world{Rigid<FT>{}}, motion;
   for (std::size_t s = 0; s < r.steps.size() && s < world_steps; ++s) {
     auto m = step_motion(r.steps[s]);
     if (!m) break;
+    motion.push_back(*m);
     world.push_back(world.back().after(*m));
   }
 
@@ -155,7 +156,12 @@ Picture gait_picture(const ConvexPolygon<FT>& poly, const std::vector<std::size_
   for (std::size_t s = 0; s + 1 < world.size(); ++s) {
     const GaitStep<FT>& st = r.steps[s];
     const Rigid<FT>& W = world[s];
-    const Rigid<FT> m = *step_motion(st);
+    const Rigid<FT>& m = motion[s];
+    // The fixed fingers stay where the hand holds them for the whole step.
+    const V first = approx(W.apply(st.fixed_first.point)), second = approx(W.apply(st.fixed_second.point));
+    const std::string caption = "step " + std::to_string(s) + ": " + finger_name(st.pusher.finger) + " pushes " +
+                                edge_name(st.pusher.edge) + ", " + finger_name(st.fixed_first.finger) + " and " +
+                                finger_name(st.fixed_second.finger) + " fixed";
     // Exact poses along the step: rotation half-tangents t_end i / k (the
     // pusher tracks the foot of G, tracking.hpp); a half turn is shown at its ends only.
     Grip<FT> g(poly, static_cast<long long>(st.fixed_first.edge), static_cast<long long>(st.fixed_second.edge),
@@ -168,8 +174,7 @@ Picture gait_picture(const ConvexPolygon<FT>& poly, const std::vector<std::size_
       Vec2<FT> M;
       if (i == k) {
         pose = m;
-        M = st.end_contacts->at(2);  // body frame at the end
-        M = m.apply(M);
+        M = m.apply(st.end_contacts->at(2));  // the pusher's end contact, body frame at the end -> plane
       } else {
         Pose<FT> p = g.pose_for(rotation_from_half_tangent(FT(t_end * FT(i) / FT(k))));
         pose.c = p.R.c;
@@ -180,17 +185,15 @@ Picture gait_picture(const ConvexPolygon<FT>& poly, const std::vector<std::size_
       Rigid<FT> full = W.after(pose);
       AnimationFrame fr;
       for (const auto& v : poly.vertices()) fr.body.push_back(approx(full.apply(v)));
-      fr.fingers[static_cast<std::size_t>(st.fixed_first.finger)] = approx(W.apply(st.fixed_first.point));
-      fr.fingers[static_cast<std::size_t>(st.fixed_second.finger)] = approx(W.apply(st.fixed_second.point));
+      fr.fingers[static_cast<std::size_t>(st.fixed_first.finger)] = first;
+      fr.fingers[static_cast<std::size_t>(st.fixed_second.finger)] = second;
       fr.fingers[static_cast<std::size_t>(st.pusher.finger)] = approx(W.apply(M));
-      fr.caption = "step " + std::to_string(s) + ": " + finger_name(st.pusher.finger) + " pushes " +
-                   edge_name(st.pusher.edge) + ", " + finger_name(st.fixed_first.finger) + " and " +
-                   finger_name(st.fixed_second.finger) + " fixed";
+      fr.caption = caption;
       anim.frames.push_back(std::move(fr));
     }
     // The fingers of this step where the hand holds them (world frame).
-    add_dot(wp, approx(W.apply(st.fixed_first.point)), "", "pt-world");
-    add_dot(wp, approx(W.apply(st.fixed_second.point)), "", "pt-world");
+    add_dot(wp, first, "", "pt-world");
+    add_dot(wp, second, "", "pt-world");
   }
   const std::size_t shown_world = world.size() - 1;
   if (shown_world > 0) {
