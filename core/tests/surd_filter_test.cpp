@@ -5,6 +5,7 @@
 // shows as a disagreement. The cases aim at the filter's edges: radicands of
 // hundreds of bits (scaled by 4^k), magnitudes near its limits 2^+-500,
 // near-equal values (x against x + 2^-e), equal values in two forms, zeros.
+#include "dexrot/bracket.hpp"
 #include "dexrot/surd.hpp"
 
 #include <gtest/gtest.h>
@@ -90,4 +91,30 @@ TEST(SurdFilter, HugeRadicandsAreScaledNotRefused) {
   // Equal values: never decided by the filter, equal by the exact test.
   EXPECT_FALSE(filtered_surd_compare(Q(1), Q(2), Q(3), Q(1), Q(2), Q(3)).has_value());
   EXPECT_EQ(compare(Surd<Q>(Q(1), Q(2), Q(3)), Surd<Q>(Q(1), Q(2), Q(3))), Comparison::equal);
+}
+
+TEST(SurdFilter, BracketsAndSimplestStopsAreTheExactOnes) {
+  // bracket.hpp decides its bisections against one surd through SurdAgainst
+  // (the surd's interval computed once): brackets and the simplest rational
+  // short of x must be cpp_rational's (never filtered), bit for bit, also for
+  // rationals (exact ties of the bisection) and surds with cancellation.
+  std::mt19937_64 rng(1219);
+  for (int n = 0; n < 300; ++n) {
+    Surd<Q> x = random_surd(rng);
+    if (n % 5 == 1) x = Surd<Q>(random_rational(rng, 20, 0));  // a rational: the bisection can hit it exactly
+    if (n % 5 == 2) {  // a + b sqrt(r) with a close to -b sqrt(r): |x| far below its terms
+      const Q r = Q(2 + rng() % 1000);
+      const auto [lo, hi] = bracket_magnitude(Surd<Q>(Q(0), Q(1), r), 80);
+      x = Surd<Q>(-lo, Q(1), r);
+    }
+    if (x.sign() == Sign::zero) continue;
+    const Surd<C> xc = to_cpp(x);
+    for (int bits : {8, 32, 60}) {  // 60: the bisection ends inside the interval of x (about 2^-52 wide)
+      const auto [lo, hi] = bracket_magnitude(x, bits);
+      const auto [loc, hic] = bracket_magnitude(xc, bits);
+      ASSERT_EQ(to_cpp(lo), loc) << x << " bits " << bits;
+      ASSERT_EQ(to_cpp(hi), hic) << x << " bits " << bits;
+      ASSERT_EQ(to_cpp(simplest_short_of(x, bits)), simplest_short_of(xc, bits)) << x;
+    }
+  }
 }

@@ -11,6 +11,7 @@
 #include "dexrot/surd.hpp"
 
 #include <optional>
+#include <type_traits>
 #include <utility>
 
 namespace dexrot {
@@ -38,6 +39,35 @@ FT power_of_two(long long e) {
 
 namespace detail {
 
+/// A rational q against one fixed surd m, many times (the bisections below):
+/// over mpq, m's interval (interval_filter.hpp: surd_interval) is computed once
+/// and decides every q outside it; a q inside it, and every other number type,
+/// takes the exact compare of surd.hpp. Same answers as compare(Surd(q), m).
+template <class FT>
+class SurdAgainst {
+ public:
+  explicit SurdAgainst(const Surd<FT>& m) : m_(m) {
+    if constexpr (std::is_same_v<FT, Rational>)
+      filtered_ = filter_detail::surd_interval(m.rational_part(), m.coefficient(), m.radicand(), interval_);
+  }
+  /// smaller, equal, larger as q <, ==, > m.
+  Comparison compare_rational(const FT& q) const {
+    if constexpr (std::is_same_v<FT, Rational>) {
+      filter_detail::FilterInterval iq;
+      if (filtered_ && filter_detail::enclose_mpq(q.backend().data(), iq)) {
+        if (iq.hi < interval_.lo) return Comparison::smaller;
+        if (iq.lo > interval_.hi) return Comparison::larger;
+      }
+    }
+    return compare(Surd<FT>(q), m_);
+  }
+
+ private:
+  const Surd<FT>& m_;
+  bool filtered_ = false;
+  filter_detail::FilterInterval interval_{0.0, 0.0};
+};
+
 /// The brackets of bracket_magnitude for two precisions bits <= fine from one
 /// bisection: the coarse one is the state after `bits` halvings, finished as
 /// bracket_magnitude finishes it, so each equals bracket_magnitude's own.
@@ -57,19 +87,20 @@ std::pair<std::pair<FT, FT>, std::pair<FT, FT>> bracket_magnitudes(const Surd<FT
     long long ea = detail::log2_estimate(a), eb = detail::log2_estimate(b2r) / 2, big = ea > eb ? ea : eb;
     e = sign_of(a) == sign_of(m.coefficient()) ? big : detail::log2_estimate(FT(a * a - b2r)) - big;
   }
+  const SurdAgainst<FT> against(m);
   FT lo(0), hi = detail::power_of_two<FT>(e - 4);
-  while (compare(Surd<FT>(hi), m) != Comparison::larger) hi *= 2;
-  while (compare(Surd<FT>(FT(hi / 2)), m) == Comparison::larger) hi /= 2;  // now |x| < hi <= 2 |x|
-  auto finish = [&m](FT l, FT h) {
-    if (compare(Surd<FT>(h), m) == Comparison::equal) h += h - l;
+  while (against.compare_rational(hi) != Comparison::larger) hi *= 2;
+  while (against.compare_rational(FT(hi / 2)) == Comparison::larger) hi /= 2;  // now |x| < hi <= 2 |x|
+  auto finish = [&against](FT l, FT h) {
+    if (against.compare_rational(h) == Comparison::equal) h += h - l;
     if (sign_of(l) == Sign::zero) l = h / 4;
-    while (compare(Surd<FT>(l), m) != Comparison::smaller) l /= 2;
+    while (against.compare_rational(l) != Comparison::smaller) l /= 2;
     return std::make_pair(l, h);
   };
   std::pair<FT, FT> coarse;
   for (int n = 0; n <= fine; ++n) {
     FT mid = (lo + hi) / 2;
-    if (compare(Surd<FT>(mid), m) == Comparison::smaller) lo = mid;
+    if (against.compare_rational(mid) == Comparison::smaller) lo = mid;
     else hi = mid;
     if (n == bits) coarse = finish(lo, hi);
   }
