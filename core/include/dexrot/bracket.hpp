@@ -51,7 +51,7 @@ class SurdAgainst {
     if constexpr (std::is_same_v<FT, Rational>) {
       const FT &a = m.rational_part(), &b = m.coefficient(), &r = m.radicand();
       if (sign_of(a) * sign_of(b) == Sign::negative && sign_of(r) == Sign::positive)
-        filtered_ = cancelling_interval(a, b, r, interval_);
+        filtered_ = filter_detail::cancelling_interval(a, b, r, interval_);
       else
         filtered_ = filter_detail::surd_interval(a, b, r, interval_);
     }
@@ -69,30 +69,6 @@ class SurdAgainst {
   }
 
  private:
-  /// a + b sqrt(r) with a, b of opposite signs (a root of a quadratic near 0:
-  /// the two terms cancel, and their intervals would lose the bits that
-  /// cancel): (a^2 - b^2 r) / (a - b sqrt(r)), the numerator exact, the
-  /// denominator without cancellation. False when a value leaves the range
-  /// of surd_interval or the quotient leaves the normal doubles.
-  static bool cancelling_interval(const Rational& a, const Rational& b, const Rational& r,
-                                  filter_detail::FilterInterval& out) {
-    using filter_detail::FilterInterval;
-    const Rational num = a * a - b * b * r;
-    FilterInterval n, d;
-    if (!filter_detail::enclose_mpq(num.backend().data(), n) || !filter_detail::surd_interval(a, Rational(-b), r, d))
-      return false;
-    if (!(d.lo > 0 || d.hi < 0)) return false;
-    const double q[4] = {n.lo / d.lo, n.lo / d.hi, n.hi / d.lo, n.hi / d.hi};
-    double lo = q[0], hi = q[0];
-    for (double v : q) {
-      if (!(std::fabs(v) < 0x1p1000) || (v != 0 && std::fabs(v) < 0x1p-1000)) return false;
-      lo = v < lo ? v : lo;
-      hi = v > hi ? v : hi;
-    }
-    out = {filter_detail::widen_down(lo), filter_detail::widen_up(hi)};  // each quotient correctly rounded
-    return true;
-  }
-
   const Surd<FT>& m_;
   bool filtered_ = false;
   filter_detail::FilterInterval interval_{0.0, 0.0};

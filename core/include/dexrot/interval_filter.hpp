@@ -248,6 +248,28 @@ inline bool surd_interval(const Rational& a, const Rational& b, const Rational& 
   out = ia + ib * sqrt_of(ir);
   return true;
 }
+
+/// a + b sqrt(r) with a, b of opposite signs (a root of a quadratic near 0:
+/// the two terms cancel, and their intervals would lose the bits that
+/// cancel): (a^2 - b^2 r) / (a - b sqrt(r)), the numerator exact, the
+/// denominator without cancellation. False when a value leaves the range
+/// of surd_interval or the quotient leaves the normal doubles.
+inline bool cancelling_interval(const Rational& a, const Rational& b, const Rational& r, FilterInterval& out) {
+  const Rational num = a * a - b * b * r;
+  FilterInterval n, d;
+  if (!enclose_mpq(num.backend().data(), n) || !surd_interval(a, Rational(-b), r, d)) return false;
+  if (!(d.lo > 0 || d.hi < 0)) return false;
+  const double q[4] = {n.lo / d.lo, n.lo / d.hi, n.hi / d.lo, n.hi / d.hi};
+  double lo = q[0], hi = q[0];
+  for (double v : q) {
+    if (!(std::fabs(v) < 0x1p1000) || (v != 0 && std::fabs(v) < 0x1p-1000)) return false;
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+  }
+  out = {widen_down(lo), widen_up(hi)};  // each quotient correctly rounded
+  return true;
+}
+
 }  // namespace filter_detail
 
 /// The sign of a + b sqrt(r) (r >= 0) for mpq, when the interval filter is
