@@ -36,24 +36,37 @@ struct Decided {
   ConvexPolygon<Q> poly;
   StepGraph<Q> g;
   SurvivalResult<Q> res;
-  bool printed = false;                       ///< decide's cycle of Lemma 5 links exists
-  std::optional<LemmaChain<Q>> chain;         ///< the chain reading's witness
-  bool chain_complete = false;
   std::string family;
 
-  explicit Decided(const json& q)
-      : poly(io::polygon_field<Q>(q)), g(poly), res(survive(g)), printed(!RegionGraph<Q>(poly).find_cycle().empty()) {
-    chain = find_lemma5_chain(g, SurvivalLimits{}.cycle_budget, &chain_complete);
+  explicit Decided(const json& q) : poly(io::polygon_field<Q>(q)), g(poly), res(survive(g)) {
     family = q.contains("family") && q["family"].is_string() ? q["family"].get<std::string>() : "given";
   }
   bool decided() const { return res.verdict != RobustVerdict::undecided; }
   bool robust() const { return res.verdict == RobustVerdict::robust; }
-  json chain_hypothesis() const { return chain ? json(true) : chain_complete ? json(false) : json(nullptr); }
+  /// decide's cycle of Lemma 5 links exists (computed on first use: a case
+  /// that does not meet a reading's hypothesis never needs it).
+  bool printed() const {
+    if (!printed_) printed_ = !RegionGraph<Q>(poly).find_cycle().empty();
+    return *printed_;
+  }
+  /// The chain reading's witness (on first use, with chain_complete).
+  const std::optional<LemmaChain<Q>>& chain() const {
+    if (!chain_searched_) {
+      chain_ = find_lemma5_chain(g, SurvivalLimits{}.cycle_budget, &chain_complete_);
+      chain_searched_ = true;
+    }
+    return chain_;
+  }
+  bool chain_complete() const {
+    chain();
+    return chain_complete_;
+  }
+  json chain_hypothesis() const { return chain() ? json(true) : chain_complete() ? json(false) : json(nullptr); }
 
   /// The oracle's own fields for this polygon (replayed by the corpus test).
   json oracle() const {
     return {{"verdict", std::string(verdict_name(res.verdict))},
-            {"printed_hypothesis", printed},
+            {"printed_hypothesis", printed()},
             {"chain_hypothesis", chain_hypothesis()},
             {"empty_round", res.empty_round ? json(*res.empty_round) : json(nullptr)}};
   }
@@ -72,10 +85,10 @@ struct Decided {
                           {"invariant", io::interval_text(res.cycle->invariant, g.basis())},
                           {"positive_length", res.cycle->positive_length}};
     }
-    if (chain) {
-      json triples = json::array({triple(chain->start)});
-      for (std::size_t li : chain->links) triples.push_back(triple(g.target(li)));
-      w["chain"] = {{"triples", triples}, {"starts", io::interval_text(chain->starts, g.basis())}};
+    if (const auto& lc = chain()) {
+      json triples = json::array({triple(lc->start)});
+      for (std::size_t li : lc->links) triples.push_back(triple(g.target(li)));
+      w["chain"] = {{"triples", triples}, {"starts", io::interval_text(lc->starts, g.basis())}};
     }
     return w;
   }
@@ -96,6 +109,11 @@ struct Decided {
     mark_degeneracies(o, polygon_degeneracies(poly));
     return o;
   }
+
+ private:
+  mutable std::optional<bool> printed_;
+  mutable std::optional<LemmaChain<Q>> chain_;
+  mutable bool chain_searched_ = false, chain_complete_ = false;
 };
 
 enum class TheoremReading { printed, printed_nonempty, chain, converse, chain_converse };
@@ -105,22 +123,22 @@ Outcome check_theorem(const json& q, TheoremReading reading) {
   if (!d.decided()) return d.undecided();
   switch (reading) {
     case TheoremReading::printed:
-      if (!d.printed) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
+      if (!d.printed()) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
       return d.outcome(d.robust());
     case TheoremReading::printed_nonempty:
-      if (!d.printed) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
+      if (!d.printed()) return not_met("the printed hypothesis (a cycle of Lemma 5 links) does not hold");
       return d.outcome(d.res.verdict != RobustVerdict::not_robust);
     case TheoremReading::chain:
-      if (!d.chain) return not_met(d.chain_complete ? "no start meets Lemma 5's conditions until a triple repeats"
+      if (!d.chain()) return not_met(d.chain_complete() ? "no start meets Lemma 5's conditions until a triple repeats"
                                                     : "the chain search ran out of budget");
       return d.outcome(d.robust());
     case TheoremReading::converse:
       if (!d.robust()) return not_met("not robust");
-      return d.outcome(d.printed);
+      return d.outcome(d.printed());
     case TheoremReading::chain_converse:
       if (!d.robust()) return not_met("not robust");
-      if (!d.chain && !d.chain_complete) return not_met("the chain search ran out of budget");
-      return d.outcome(d.chain.has_value());
+      if (!d.chain() && !d.chain_complete()) return not_met("the chain search ran out of budget");
+      return d.outcome(d.chain().has_value());
   }
   return not_met("unknown reading");
 }
