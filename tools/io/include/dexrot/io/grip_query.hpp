@@ -14,7 +14,7 @@
 #include "dexrot/grip.hpp"
 #include "dexrot/io/json_io.hpp"
 #include "dexrot/small_rational.hpp"
-#include "dexrot/tracking.hpp"
+#include "dexrot/grip_closed_form.hpp"
 
 #include <array>
 #include <cstddef>
@@ -52,9 +52,7 @@ const CachedGrip<FT>& cached_grip(GripQuery<FT>& q) {
     return *last;
   }
   last.reset();
-  Grip<FT> grip(ConvexPolygon<FT>(std::move(q.polygon)), q.i, q.j, q.P, q.Q);
-  Point2<FT> corner = grip.corner_body();
-  last.emplace(CachedGrip<FT>{std::move(grip), std::move(corner)});
+  last.emplace(Grip<FT>(ConvexPolygon<FT>(std::move(q.polygon)), q.i, q.j, q.P, q.Q));
   ++grip_cache_counts<FT>().misses;
   return *last;
 }
@@ -69,31 +67,28 @@ bool is_tracking_edge(const GripQuery<FT>& q) {
 
 /// Out fields of `motion` at one pose: u, R, G, X, sP, sQ.
 template <class FT, class Sink>
-void motion_fields(Sink& out, const CachedGrip<FT>& g, const Pose<FT>& pose, const Point2<FT>& G,
-                   const Point2<FT>& X) {
-  out.put("u", pose.u);
-  out.put("R", std::array<FT, 2>{pose.R.c, pose.R.s});
-  out.put("G", G);
-  out.put("X", X);
-  out.put("sP", g.grip.s_P(pose));
-  out.put("sQ", g.grip.s_Q(pose));
+void motion_fields(Sink& out, const ClosedFormMotion<FT>& m) {
+  out.put("u", m.pose.u);
+  out.put("R", std::array<FT, 2>{m.pose.R.c, m.pose.R.s});
+  out.put("G", m.G);
+  out.put("X", m.X);
+  out.put("sP", m.s_P);
+  out.put("sQ", m.s_Q);
 }
 
-/// motion: the pose at t and its fields.
+/// motion: the pose at t and its fields (closed forms, grip_closed_form.hpp).
 template <class FT, class Sink>
 void motion_answer(Sink& out, const CachedGrip<FT>& g, const FT& t) {
-  Pose<FT> pose = g.grip.pose_at(t);
-  Point2<FT> G = g.grip.grip_centre(pose), X = pose.to_plane(g.corner_body);  // X = Grip::corner(pose)
-  motion_fields(out, g, pose, G, X);
+  motion_fields(out, closed_form_motion(g.constants, rotation_from_half_tangent(t)));
 }
 
 /// track: motion's fields plus M, sM, D, h2 (Lemma 2). Throws bad_index for a bad k.
 template <class FT, class Sink>
 void track_answer(Sink& out, const CachedGrip<FT>& g, long long k, const FT& t) {
   check_tracking_edge(g.grip, k);
-  Pose<FT> pose = g.grip.pose_at(t);
-  TrackingState<FT> st = tracking_state(g.grip, static_cast<std::size_t>(k), pose);
-  motion_fields(out, g, pose, st.G, st.X);  // tracking_state's G and X are grip_centre and corner at the pose
+  const ClosedFormMotion<FT> m = closed_form_motion(g.constants, rotation_from_half_tangent(t));
+  const TrackingState<FT> st = closed_form_tracking(g.tracking(static_cast<std::size_t>(k)), m);
+  motion_fields(out, m);
   out.put("M", st.M);
   out.put("sM", st.s_M);
   out.put("D", st.D);

@@ -14,6 +14,7 @@
 #include "dexrot/field.hpp"
 #include "dexrot/force_closure.hpp"
 #include "dexrot/grip.hpp"
+#include "dexrot/grip_closed_form.hpp"
 #include "dexrot/io/errors.hpp"
 #include "dexrot/multiquadratic.hpp"
 #include "dexrot/polygon.hpp"
@@ -236,11 +237,23 @@ Grip<FT> grip_from_query(const nlohmann::json& query) {
   }
 }
 
-/// A validated grip and X in its body frame (intersection of lines e_i, e_j).
+/// A validated grip with the constants of its closed forms
+/// (grip_closed_form.hpp), and those of the last tracking edge asked for.
 template <class FT>
 struct CachedGrip {
+  explicit CachedGrip(Grip<FT> g) : grip(std::move(g)), constants(grip_constants(grip)) {}
+
+  /// The constants of tracking edge k (k != i, j), kept while k repeats.
+  const TrackingConstants<FT>& tracking(std::size_t k) const {
+    if (!last_tracking || last_tracking->k != k) last_tracking = tracking_constants(grip, constants, k);
+    return *last_tracking;
+  }
+
   Grip<FT> grip;
-  Point2<FT> corner_body;
+  GripConstants<FT> constants;
+
+ private:
+  mutable std::optional<TrackingConstants<FT>> last_tracking;
 };
 
 /// How often the grip cache of FT (this thread) reused its entry (hits) or
@@ -307,9 +320,7 @@ const CachedGrip<FT>& cached_grip(const nlohmann::json& query) {
   }
   ++grip_cache_counts<FT>().misses;
   last.reset();
-  Grip<FT> grip = grip_from_query<FT>(query);
-  Point2<FT> corner = grip.corner_body();
-  last.emplace(CachedGrip<FT>{std::move(grip), std::move(corner)});
+  last.emplace(grip_from_query<FT>(query));
   return *last;
 }
 
