@@ -15,6 +15,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dexrot {
@@ -84,6 +85,63 @@ TEST(SmallRational, AgreesWithMpqOnRandomValues) {
     c *= b;
     ASSERT_EQ(c.to_mpq(), (qa + qb) * qb);
   }
+}
+
+/// n/d with n, d products of small primes (and a few beyond 2^32), so that
+/// sums and products share factors: the cancelling paths of add_small and
+/// mul_small (gcd > 1, sums whose gcd with the denominators is > 1, in and
+/// beyond 64 bits).
+Rational pick_composite(std::mt19937_64& rng) {
+  static const std::int64_t primes[] = {2, 3, 5, 7, 11, 13, 4294967311LL, 2147483647LL};
+  auto part = [&] {
+    std::int64_t v = 1;
+    for (int k = static_cast<int>(rng() % 6); k > 0; --k) {
+      const std::int64_t p = primes[rng() % 8];
+      if (v <= kMax / p) v *= p;
+    }
+    return v;
+  };
+  const std::int64_t n = part(), d = part();
+  return Rational(rng() % 2 ? n : -n) / Rational(d);
+}
+
+TEST(SmallRational, CancelsLikeMpq) {
+  std::mt19937_64 rng(20261220);
+  for (int round = 0; round < 200000; ++round) {
+    const Rational qa = pick_composite(rng), qb = pick_composite(rng);
+    const SmallRational a(qa), b(qb);
+    for (const auto& [got, want] : {std::pair{a + b, Rational(qa + qb)}, std::pair{a - b, Rational(qa - qb)},
+                                    std::pair{a * b, Rational(qa * qb)}, std::pair{a / b, Rational(qa / qb)}}) {
+      ASSERT_EQ(got.to_mpq(), want) << a << ", " << b;
+      expect_canonical(got);
+    }
+  }
+}
+
+TEST(SmallRational, RotationFromItsIntegers) {
+  std::mt19937_64 rng(7);
+  std::vector<Rational> ts = {Rational(0), Rational(1), Rational(-1), Rational(1) / 3, Rational(-5) / 7, Rational(2) / 9,
+                              Rational(2147483647), Rational(2147483648LL), Rational(1) / Rational(2147483647),
+                              Rational(1) / Rational(2147483648LL), Rational(kMax), Rational(kMax) * 3};
+  for (int round = 0; round < 20000; ++round) {
+    const std::int64_t bound = round % 2 ? 100 : (1LL << 31) + 5;
+    const std::int64_t n = static_cast<std::int64_t>(rng() % (2 * bound)) - bound, d = static_cast<std::int64_t>(rng() % bound) + 1;
+    ts.push_back(Rational(n) / Rational(d));
+  }
+  std::size_t direct = 0;
+  for (const Rational& q : ts) {
+    const SmallRational t(q);
+    SmallRational c, s;
+    direct += SmallRational::half_tangent_cos_sin(t, c, s);
+    const Rotation<SmallRational> got = rotation_from_half_tangent(t);
+    const Rotation<Rational> want = field_rotation_from_half_tangent(q);
+    ASSERT_EQ(got.c.to_mpq(), want.c) << t;
+    ASSERT_EQ(got.s.to_mpq(), want.s) << t;
+    expect_canonical(got.c);
+    expect_canonical(got.s);
+  }
+  EXPECT_GT(direct, ts.size() / 3);
+  EXPECT_LT(direct, ts.size());
 }
 
 TEST(SmallRational, ParsesLikeMpq) {

@@ -28,11 +28,18 @@ struct Rotation {
   friend bool operator==(const Rotation& a, const Rotation& b) { return a.c == b.c && a.s == b.s; }
 };
 
-/// The rotation by theta with tan(theta/2) = t (SPEC 1). Needs only field ops.
+/// The rotation by theta with tan(theta/2) = t (SPEC 1), by field operations.
 template <class FT>
-Rotation<FT> rotation_from_half_tangent(const FT& t) {
+Rotation<FT> field_rotation_from_half_tangent(const FT& t) {
   FT d = FT(1) + t * t;
   return {(FT(1) - t * t) / d, (FT(2) * t) / d};
+}
+
+/// The same rotation; a number type may specialize it with a faster exact
+/// way (SmallRational does, small_rational.hpp).
+template <class FT>
+Rotation<FT> rotation_from_half_tangent(const FT& t) {
+  return field_rotation_from_half_tangent(t);
 }
 
 /// Which half of the circle arg(z) lies in: 0 for [0, pi), 1 for [pi, 2 pi).

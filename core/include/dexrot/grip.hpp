@@ -58,24 +58,24 @@ template <class FT>
 class Grip {
  public:
   /// Throws bad_index (index out of range or i == j), parallel_edges, not_on_edge.
-  Grip(const ConvexPolygon<FT>& poly, long long i, long long j, Point2<FT> P, Point2<FT> Q)
-      : poly_(poly), P_(std::move(P)), Q_(std::move(Q)) {
-    poly.check_index(i, "i");
-    poly.check_index(j, "j");
+  Grip(ConvexPolygon<FT> poly, long long i, long long j, Point2<FT> P, Point2<FT> Q)
+      : poly_(std::move(poly)), P_(std::move(P)), Q_(std::move(Q)) {
+    poly_.check_index(i, "i");
+    poly_.check_index(j, "j");
     if (i == j) throw PreconditionError(Violation::bad_index, "the fixed fingers need two different edges (i == j)");
     i_ = static_cast<std::size_t>(i);
     j_ = static_cast<std::size_t>(j);
-    if (poly.edges_parallel(i_, j_))
+    if (poly_.edges_parallel(i_, j_))
       throw PreconditionError(Violation::parallel_edges, "edges " + std::to_string(i) + " and " + std::to_string(j) +
                                                              " are parallel: no grip centre");
-    if (!poly.on_edge(i_, P_)) throw PreconditionError(Violation::not_on_edge, "P is not on the closed edge e_i");
-    if (!poly.on_edge(j_, Q_)) throw PreconditionError(Violation::not_on_edge, "Q is not on the closed edge e_j");
+    if (!poly_.on_edge(i_, P_)) throw PreconditionError(Violation::not_on_edge, "P is not on the closed edge e_i");
+    if (!poly_.on_edge(j_, Q_)) throw PreconditionError(Violation::not_on_edge, "Q is not on the closed edge e_j");
   }
 
   /// Unchecked, as ConvexPolygon(vertices, unvalidated): a rounded copy of a
   /// grip already validated exactly (P, Q may be off their rounded edges).
-  Grip(const ConvexPolygon<FT>& poly, std::size_t i, std::size_t j, Point2<FT> P, Point2<FT> Q, Unvalidated)
-      : poly_(poly), i_(i), j_(j), P_(std::move(P)), Q_(std::move(Q)) {}
+  Grip(ConvexPolygon<FT> poly, std::size_t i, std::size_t j, Point2<FT> P, Point2<FT> Q, Unvalidated)
+      : poly_(std::move(poly)), i_(i), j_(j), P_(std::move(P)), Q_(std::move(Q)) {}
 
   const ConvexPolygon<FT>& polygon() const { return poly_; }
   std::size_t i() const { return i_; }

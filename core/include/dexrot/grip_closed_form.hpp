@@ -17,8 +17,9 @@
 // s det(d_j, w) give lambda = -(c b_i + s a_i). In the plane, with
 // a = R n_i and R d_i = perp(a): G = P + lambda a, X = P + R (X_b - P_b) =
 // P - alpha perp(a), u = X - R X_b. At the reference pose (R = I, u = 0,
-// alpha = a_i) P_b = P, so X_b = P - a_i d_i and sigma_i = s_P(0) - a_i;
-// likewise sigma_j = s_Q(0) - a_j.
+// alpha = a_i) P_b = P, so X_b = P - a_i d_i. X_b = v_i + sigma_i d_i lies on
+// line e_j, det(d_j, X_b - v_j) = 0, so sigma_i = det(d_j, v_i - v_j) / K;
+// likewise sigma_j = det(d_i, v_i - v_j) / K.
 //
 // Tracking edge e_k (d = d_k, n = n_k, L = |d_k|^2): G_b = X_b + alpha d_i +
 // lambda n_i; with e1 = (d_i . d_k) / L, e2 = det(d_i, d_k) / L (so
@@ -59,8 +60,9 @@ GripConstants<FT> grip_constants(const Grip<FT>& g) {
   k.b_j = dot(k.d_i, w) / K;
   k.P = g.P();
   k.X_b = g.P() - k.a_i * k.d_i;
-  k.sigma_i = poly.edge_parameter(g.i(), g.P()) - k.a_i;
-  k.sigma_j = poly.edge_parameter(g.j(), g.Q()) - k.a_j;
+  const Vec2<FT> v = poly.vertex(g.i()) - poly.vertex(g.j());
+  k.sigma_i = cross(d_j, v) / K;
+  k.sigma_j = cross(k.d_i, v) / K;
   return k;
 }
 

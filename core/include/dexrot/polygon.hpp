@@ -49,11 +49,15 @@ class ConvexPolygon {
   /// The body point of edge parameter s on e_i.
   Point2<FT> edge_point(std::size_t i, const FT& s) const { return vertex(i) + s * direction(i); }
 
-  /// True iff p lies on the closed edge e_i.
+  /// True iff p lies on the closed edge e_i: on its line, with an edge
+  /// parameter s in [0, 1]. Comparisons only: on the line, p - v_i =
+  /// s (v_{i+1} - v_i), so each coordinate of p lies between those of v_i and
+  /// v_{i+1} exactly when 0 <= s <= 1 (a coordinate in which the edge does not
+  /// move is equal at all three; some coordinate moves, as v_i != v_{i+1}).
   bool on_edge(std::size_t i, const Point2<FT>& p) const {
-    if (sign_of(cross(direction(i), p - vertex(i))) != Sign::zero) return false;
-    FT s = edge_parameter(i, p);
-    return sign_of(s) != Sign::negative && sign_of(s - FT(1)) != Sign::positive;
+    if (orientation(vertex(i), vertex(i + 1), p) != Orientation::collinear) return false;
+    auto between = [](const FT& x, const FT& a, const FT& b) { return a <= b ? a <= x && x <= b : b <= x && x <= a; };
+    return between(p.x, vertex(i).x, vertex(i + 1).x) && between(p.y, vertex(i).y, vertex(i + 1).y);
   }
 
   bool edges_parallel(std::size_t i, std::size_t j) const {
@@ -93,8 +97,11 @@ class ConvexPolygon {
     // the outline is a star (self-intersecting).
     std::size_t wraps = 0;
     for (std::size_t a = 0; a < n; ++a) {
-      Comparison c = compare_arg(direction(a), direction(a + 1));
-      if ((left > 0 && c == Comparison::larger) || (right > 0 && c == Comparison::smaller)) ++wraps;
+      if (left > 0) {
+        wraps += edge_half(a) > edge_half(a + 1);  // see edge_half
+        continue;
+      }
+      if (compare_arg(direction(a), direction(a + 1)) == Comparison::smaller) ++wraps;
     }
     if (wraps != 1) check_distinct();
     if (wraps != 1)
@@ -103,6 +110,15 @@ class ConvexPolygon {
     if (right > 0)
       throw PreconditionError(Violation::not_ccw,
                               "the polygon is convex but clockwise; list its vertices counterclockwise");
+  }
+
+  /// half_of(direction(a)) from comparisons of the vertices. After a left
+  /// turn at v_{a+1}, arg d_{a+1} < arg d_a (in [0, 2 pi)) exactly when the
+  /// half drops: within one half, det(d_a, d_{a+1}) > 0 says the angle grows
+  /// (compare_arg).
+  int edge_half(std::size_t a) const {
+    const Point2<FT>&p = vertex(a), &q = vertex(a + 1);
+    return q.y > p.y || (q.y == p.y && q.x > p.x) ? 0 : 1;
   }
 
   /// A repeated (non-consecutive) vertex is reported as degenerate. Only

@@ -135,6 +135,25 @@ class SmallRational {
     return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
   }
 
+  /// c = (1 - t^2)/(1 + t^2) and s = 2t/(1 + t^2) (angle.hpp) for a small
+  /// t = n/d, from the integers: with w = n^2 + d^2, c = (d^2 - n^2)/w and
+  /// s = 2nd/w. As gcd(n, d) = 1, gcd(d^2 - n^2, w) and gcd(2nd, w) divide 2,
+  /// and they are 2 exactly when n and d are both odd (w even): one halving
+  /// gives lowest terms. False (c, s untouched) when t is big or |n| or d is
+  /// 2^31 or more.
+  static bool half_tangent_cos_sin(const SmallRational& t, SmallRational& c, SmallRational& s) {
+    if (t.big_ || magnitude(t.n_) >= (1LL << 31) || t.d_ >= (1LL << 31)) return false;  // then n^2 + d^2 < 2^63
+    std::int64_t n2 = t.n_ * t.n_, d2 = t.d_ * t.d_, w = n2 + d2, sn = 2 * t.n_ * t.d_, cn = d2 - n2;
+    if ((t.n_ & t.d_ & 1) != 0) {
+      w /= 2;
+      sn /= 2;
+      cn /= 2;
+    }
+    c = raw(cn, w);
+    s = raw(sn, w);
+    return true;
+  }
+
   /// negative, zero or positive.
   Sign sign() const { return sign_from_int(big_ ? mpq_sgn(big_->backend().data()) : n_); }
   bool is_zero() const { return !big_ && n_ == 0; }
@@ -192,22 +211,32 @@ class SmallRational {
 
   /// n1/d1 + n2/d2 in lowest terms (Knuth 4.5.1): with g = gcd(d1, d2),
   /// t = n1 (d2/g) + n2 (d1/g) and g2 = gcd(t, g), the sum is (t/g2) / ((d1/g)(d2/g2)).
+  /// gcd(t, g) = gcd(|t| mod g, g), and the divisions by g2 != 1 are done in
+  /// 64 bits when |t| fits (no __int128 library division on the common path).
   static SmallRational add_small(std::int64_t n1, std::int64_t d1, std::int64_t n2, std::int64_t d2,
                                  const SmallRational& a, const SmallRational& b, Op op) {
-    std::int64_t g = static_cast<std::int64_t>(gcd(d1, d2));
+    const std::uint64_t g = gcd(d1, d2);
     if (g == 1) {
       __int128 t = static_cast<__int128>(n1) * d2 + static_cast<__int128>(n2) * d1;
       return from_int128(t, static_cast<__int128>(d1) * d2, a, b, op);
     }
-    std::int64_t d1g = d1 / g;
-    __int128 t = static_cast<__int128>(n1) * (d2 / g) + static_cast<__int128>(n2) * d1g;
+    const std::int64_t d1g = static_cast<std::int64_t>(static_cast<std::uint64_t>(d1) / g);
+    __int128 t = static_cast<__int128>(n1) * static_cast<std::int64_t>(static_cast<std::uint64_t>(d2) / g) +
+                 static_cast<__int128>(n2) * d1g;
     if (t == 0) return SmallRational();
-    unsigned __int128 mt = t < 0 ? -static_cast<unsigned __int128>(t) : static_cast<unsigned __int128>(t);
-    std::int64_t g2 = static_cast<std::int64_t>(gcd(static_cast<std::uint64_t>(mt % static_cast<std::uint64_t>(g)), g));
-    return from_int128(t / g2, static_cast<__int128>(d1g) * (d2 / g2), a, b, op);
+    const unsigned __int128 mt = t < 0 ? -static_cast<unsigned __int128>(t) : static_cast<unsigned __int128>(t);
+    const bool t64 = mt <= static_cast<std::uint64_t>(max);
+    const std::uint64_t g2 = gcd(t64 ? static_cast<std::uint64_t>(mt) % g : static_cast<std::uint64_t>(mt % g), g);
+    if (g2 != 1) {
+      if (t64) t = static_cast<std::int64_t>(t) / static_cast<std::int64_t>(g2);
+      else t /= static_cast<std::int64_t>(g2);
+      d2 = static_cast<std::int64_t>(static_cast<std::uint64_t>(d2) / g2);
+    }
+    return from_int128(t, static_cast<__int128>(d1g) * d2, a, b, op);
   }
 
-  /// (n1/d1) (n2/d2) in lowest terms: cancel gcd(n1, d2) and gcd(n2, d1) first.
+  /// (n1/d1) (n2/d2) in lowest terms: cancel gcd(n1, d2) and gcd(n2, d1) first
+  /// (no division when a gcd is 1).
   static SmallRational mul_small(std::int64_t n1, std::int64_t d1, std::int64_t n2, std::int64_t d2,
                                  const SmallRational& a, const SmallRational& b, Op op) {
     if (n1 == 0 || n2 == 0) return SmallRational();
@@ -216,10 +245,16 @@ class SmallRational {
       if (!__builtin_mul_overflow(n1, n2, &p) && p != std::numeric_limits<std::int64_t>::min()) return raw(p, 1);
       return from_int128(static_cast<__int128>(n1) * n2, 1, a, b, op);
     }
-    std::int64_t g1 = static_cast<std::int64_t>(gcd(magnitude(n1), d2));
-    std::int64_t g2 = static_cast<std::int64_t>(gcd(magnitude(n2), d1));
-    return from_int128(static_cast<__int128>(n1 / g1) * (n2 / g2), static_cast<__int128>(d1 / g2) * (d2 / g1), a, b,
-                       op);
+    cancel(n1, d2);
+    cancel(n2, d1);
+    return from_int128(static_cast<__int128>(n1) * n2, static_cast<__int128>(d1) * d2, a, b, op);
+  }
+  /// Divides n and d (> 0) by gcd(n, d).
+  static void cancel(std::int64_t& n, std::int64_t& d) {
+    const std::uint64_t g = gcd(magnitude(n), d);
+    if (g == 1) return;
+    n /= static_cast<std::int64_t>(g);
+    d = static_cast<std::int64_t>(static_cast<std::uint64_t>(d) / g);
   }
 
   /// Takes an mpq value: small when it fits, else big.
@@ -277,3 +312,17 @@ inline SmallRational parse_rational<SmallRational>(std::string_view text) {
 
 // The filtered orientation on SmallRational (every user of the type gets it).
 #include "dexrot/interval_filter.hpp"
+
+// The rotation of a half-angle tangent from its integers (every user gets it too).
+#include "dexrot/angle.hpp"
+
+namespace dexrot {
+
+template <>
+inline Rotation<SmallRational> rotation_from_half_tangent<SmallRational>(const SmallRational& t) {
+  Rotation<SmallRational> r;
+  if (SmallRational::half_tangent_cos_sin(t, r.c, r.s)) return r;
+  return field_rotation_from_half_tangent(t);
+}
+
+}  // namespace dexrot

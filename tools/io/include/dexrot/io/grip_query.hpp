@@ -40,7 +40,8 @@ struct GripQuery {
 
 /// The validated grip of q's polygon, i, j, P, Q from the grip cache
 /// (json_io.hpp: one entry per thread and field type, keyed by values,
-/// shared with the JSON path). A miss moves q.polygon into the new entry.
+/// shared with the JSON path). A miss moves q.polygon, q.P and q.Q into the new
+/// entry.
 /// Throws PreconditionError as ConvexPolygon and Grip do (the entry is then
 /// empty, and the miss is left for the JSON path to count). The reference is
 /// valid until the thread's next call.
@@ -52,7 +53,7 @@ const CachedGrip<FT>& cached_grip(GripQuery<FT>& q) {
     return *last;
   }
   last.reset();
-  last.emplace(Grip<FT>(ConvexPolygon<FT>(std::move(q.polygon)), q.i, q.j, q.P, q.Q));
+  last.emplace(Grip<FT>(ConvexPolygon<FT>(std::move(q.polygon)), q.i, q.j, std::move(q.P), std::move(q.Q)));
   ++grip_cache_counts<FT>().misses;
   return *last;
 }
