@@ -9,12 +9,14 @@
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <structmember.h>  // PyMemberDef: T_OBJECT_EX, READONLY
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 #include <string>
@@ -144,26 +146,64 @@ json id_and_op(const py::object& q, const py::handle& fraction) {
 /// fractions.Fraction, and how to make one from a numerator and a denominator
 /// already in lowest terms without its constructor's gcd: as Python 3.12's
 /// Fraction._from_coprime_ints does, a bare instance with its two slots set
-/// (when this Python's Fraction has those slots; else the constructor).
+/// (when this Python's Fraction has those slots; else the constructor). The
+/// slots are read and written at their offsets in the instance, which their
+/// member descriptors give (else through attribute access).
 struct FractionType {
   py::object type;
   bool slots = false;
+  Py_ssize_t numerator_offset = 0, denominator_offset = 0;  ///< 0: not known, use the attributes
   py::str numerator_name{"_numerator"}, denominator_name{"_denominator"};
 
   FractionType() : type(py::module_::import("fractions").attr("Fraction")) {
     py::object names = py::getattr(type, "__slots__", py::tuple());
     for (auto n : names)
       if (py::str(n).cast<std::string>() == "_numerator") slots = true;
+    if (slots) {
+      numerator_offset = slot_offset(numerator_name);
+      denominator_offset = slot_offset(denominator_name);
+      if (numerator_offset == 0 || denominator_offset == 0) numerator_offset = denominator_offset = 0;
+    }
   }
   py::object make(py::object n, py::object d) const {
     if (!slots) return type(n, d);
     auto* t = reinterpret_cast<PyTypeObject*>(type.ptr());
     py::object f = py::reinterpret_steal<py::object>(t->tp_alloc(t, 0));
     if (!f) throw py::error_already_set();
+    if (numerator_offset != 0) {  // the fresh slots are NULL: they take the references
+      slot(f.ptr(), numerator_offset) = n.release().ptr();
+      slot(f.ptr(), denominator_offset) = d.release().ptr();
+      return f;
+    }
     if (PyObject_SetAttr(f.ptr(), numerator_name.ptr(), n.ptr()) < 0 ||
         PyObject_SetAttr(f.ptr(), denominator_name.ptr(), d.ptr()) < 0)
       throw py::error_already_set();
     return f;
+  }
+  /// Numerator and denominator of a Fraction (new references), or null ones (no error set).
+  std::pair<py::object, py::object> parts(PyObject* f) const {
+    if (numerator_offset != 0 && slot(f, numerator_offset) != nullptr && slot(f, denominator_offset) != nullptr)
+      return {py::reinterpret_borrow<py::object>(slot(f, numerator_offset)),
+              py::reinterpret_borrow<py::object>(slot(f, denominator_offset))};
+    py::object num = py::reinterpret_steal<py::object>(PyObject_GetAttrString(f, "numerator"));
+    py::object den = py::reinterpret_steal<py::object>(PyObject_GetAttrString(f, "denominator"));
+    if (!num || !den) {
+      PyErr_Clear();
+      return {};
+    }
+    return {std::move(num), std::move(den)};
+  }
+
+ private:
+  static PyObject*& slot(PyObject* f, Py_ssize_t offset) {
+    return *reinterpret_cast<PyObject**>(reinterpret_cast<char*>(f) + offset);
+  }
+  /// The offset of an object slot of the type (a member descriptor), or 0.
+  Py_ssize_t slot_offset(const py::str& name) const {
+    PyObject* d = PyDict_GetItem(reinterpret_cast<PyTypeObject*>(type.ptr())->tp_dict, name.ptr());  // borrowed
+    if (d == nullptr || !Py_IS_TYPE(d, &PyMemberDescr_Type)) return 0;
+    const PyMemberDef* m = reinterpret_cast<PyMemberDescrObject*>(d)->d_member;
+    return m->type == T_OBJECT_EX && (m->flags & READONLY) == 0 ? m->offset : 0;
   }
 };
 
@@ -206,13 +246,8 @@ bool read_rational(py::handle v, dexrot::SmallRational& out) {
     return true;
   }
   if (Py_TYPE(v.ptr()) != reinterpret_cast<PyTypeObject*>(fraction_type().type.ptr())) return false;
-  py::object num = py::reinterpret_steal<py::object>(PyObject_GetAttrString(v.ptr(), "numerator"));
-  py::object den = py::reinterpret_steal<py::object>(PyObject_GetAttrString(v.ptr(), "denominator"));
-  if (!num || !den) {
-    PyErr_Clear();
-    return false;
-  }
-  if (!read_int64(num, n) || !read_int64(den, d) || d <= 0) return false;
+  const auto [num, den] = fraction_type().parts(v.ptr());
+  if (!num || !read_int64(num, n) || !read_int64(den, d) || d <= 0) return false;
   out = SmallRational(n) / SmallRational(d);
   return true;
 }
@@ -241,6 +276,41 @@ bool read_polygon(py::handle v, std::vector<dexrot::Point2<dexrot::SmallRational
   return true;
 }
 
+/// The str objects of a constexpr array of names, interned once (never
+/// destroyed: Python may be gone at exit).
+template <const auto& names>
+const std::array<PyObject*, std::size(names)>& interned() {
+  static const auto* objects = [] {
+    auto* out = new std::array<PyObject*, std::size(names)>();
+    for (std::size_t a = 0; a < out->size(); ++a) {
+      (*out)[a] = PyUnicode_InternFromString(std::string(names[a]).c_str());
+      if ((*out)[a] == nullptr) throw py::error_already_set();
+    }
+    return out;
+  }();
+  return *objects;
+}
+
+/// The index of str `key` among `names` (the same object when the key is
+/// interned, as literal keys are; else by text), or their count for any other key.
+template <const auto& names>
+std::size_t name_index(PyObject* key) {
+  const auto& objects = interned<names>();
+  for (std::size_t a = 0; a < objects.size(); ++a)
+    if (objects[a] == key) return a;
+  Py_ssize_t size = 0;
+  const char* text = PyUnicode_AsUTF8AndSize(key, &size);
+  if (text == nullptr) {
+    PyErr_Clear();
+    return objects.size();
+  }
+  return static_cast<std::size_t>(
+      std::find(names.begin(), names.end(), std::string_view(text, static_cast<std::size_t>(size))) - names.begin());
+}
+
+constexpr std::array<std::string_view, 9> query_keys = {"op", "id", "polygon", "i", "j", "k", "P", "Q", "t"};
+constexpr std::array<std::string_view, 2> op_names = {"motion", "track"};
+
 /// A query dict of the plain shape (the Python twin of io::read_grip_line:
 /// keys op, id, polygon, i, j, P, Q, t and track's k, nothing else; id an int
 /// of 64 bits or a str); `id` gets the id object (empty without one).
@@ -254,53 +324,34 @@ std::optional<dexrot::io::GripQuery<dexrot::SmallRational>> read_grip_dict(py::h
   enum : unsigned { op = 1, polygon = 2, i = 4, j = 8, k = 16, P = 32, Q = 64, t = 128 };
   while (PyDict_Next(q.ptr(), &pos, &key, &value)) {
     if (!PyUnicode_CheckExact(key)) return std::nullopt;
-    Py_ssize_t size = 0;
-    const char* text = PyUnicode_AsUTF8AndSize(key, &size);
-    if (text == nullptr) {
-      PyErr_Clear();
-      return std::nullopt;
-    }
-    std::string_view name(text, static_cast<std::size_t>(size));
     bool ok = false;
-    if (name == "op") {
-      seen |= op;
-      std::string_view o;
-      if (PyUnicode_CheckExact(value)) {
-        const char* v = PyUnicode_AsUTF8AndSize(value, &size);
-        if (v == nullptr) PyErr_Clear();
-        else o = std::string_view(v, static_cast<std::size_t>(size));
+    switch (name_index<query_keys>(key)) {
+      case 0: {  // op
+        seen |= op;
+        const std::size_t o = PyUnicode_CheckExact(value) ? name_index<op_names>(value) : op_names.size();
+        ok = o < op_names.size();
+        out.op = o == 1 ? GripOp::track : GripOp::motion;
+        break;
       }
-      ok = o == "motion" || o == "track";
-      out.op = o == "track" ? GripOp::track : GripOp::motion;
-    } else if (name == "id") {
-      long long unused = 0;
-      ok = read_int64(value, unused);
-      if (!ok && PyUnicode_CheckExact(value)) {
-        ok = PyUnicode_AsUTF8AndSize(value, &size) != nullptr;  // a str JSON can carry
-        if (!ok) PyErr_Clear();
+      case 1: {  // id
+        long long unused = 0;
+        ok = read_int64(value, unused);
+        if (!ok && PyUnicode_CheckExact(value)) {
+          Py_ssize_t size = 0;
+          ok = PyUnicode_AsUTF8AndSize(value, &size) != nullptr;  // a str JSON can carry
+          if (!ok) PyErr_Clear();
+        }
+        id = py::reinterpret_borrow<py::object>(value);
+        break;
       }
-      id = py::reinterpret_borrow<py::object>(value);
-    } else if (name == "polygon") {
-      seen |= polygon;
-      ok = read_polygon(value, out.polygon);
-    } else if (name == "i") {
-      seen |= i;
-      ok = read_int64(value, out.i);
-    } else if (name == "j") {
-      seen |= j;
-      ok = read_int64(value, out.j);
-    } else if (name == "k") {
-      seen |= k;
-      ok = read_int64(value, out.k);
-    } else if (name == "P") {
-      seen |= P;
-      ok = read_point(value, out.P);
-    } else if (name == "Q") {
-      seen |= Q;
-      ok = read_point(value, out.Q);
-    } else if (name == "t") {
-      seen |= t;
-      ok = read_rational(value, out.t);
+      case 2: seen |= polygon; ok = read_polygon(value, out.polygon); break;
+      case 3: seen |= i; ok = read_int64(value, out.i); break;
+      case 4: seen |= j; ok = read_int64(value, out.j); break;
+      case 5: seen |= k; ok = read_int64(value, out.k); break;
+      case 6: seen |= P; ok = read_point(value, out.P); break;
+      case 7: seen |= Q; ok = read_point(value, out.Q); break;
+      case 8: seen |= t; ok = read_rational(value, out.t); break;
+      default: break;
     }
     if (!ok) return std::nullopt;  // another key (backend, budget, ...) or another shape: the JSON path
   }
@@ -309,52 +360,63 @@ std::optional<dexrot::io::GripQuery<dexrot::SmallRational>> read_grip_dict(py::h
   return out;
 }
 
-/// The out fields of a grip query as Python values, put into a dict in
-/// nlohmann's (sorted) key order, as to_python gives them.
+/// The keys of a grip query's answer in nlohmann's (sorted) key order.
+constexpr std::array<std::string_view, 12> answer_keys = {"D", "G", "M", "R", "X", "h2", "id", "op", "sM", "sP", "sQ", "u"};
+static_assert(std::is_sorted(answer_keys.begin(), answer_keys.end()));
+
+/// The out fields of a grip query as Python values, one slot per answer key,
+/// put into a dict in the keys' order, as to_python gives them.
 class DictFields {
  public:
   explicit DictFields(bool fractions) : fractions_(fractions) {}
 
-  void put(std::string_view key, const dexrot::SmallRational& x) { members_.emplace_back(key, value(x)); }
-  void put(std::string_view key, const dexrot::Point2<dexrot::SmallRational>& p) {
-    members_.emplace_back(key, pair(p.x, p.y));
-  }
-  void put(std::string_view key, const std::array<dexrot::SmallRational, 2>& a) {
-    members_.emplace_back(key, pair(a[0], a[1]));
-  }
-  void put_object(std::string_view key, py::object v) { members_.emplace_back(key, std::move(v)); }
+  void put(std::string_view key, const dexrot::SmallRational& x) { slot(key) = value(x); }
+  void put(std::string_view key, const dexrot::Point2<dexrot::SmallRational>& p) { slot(key) = pair(p.x, p.y); }
+  void put(std::string_view key, const std::array<dexrot::SmallRational, 2>& a) { slot(key) = pair(a[0], a[1]); }
+  void put_object(std::string_view key, py::object v) { slot(key) = std::move(v); }
 
   py::dict dict() {
-    std::sort(members_.begin(), members_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     py::dict out;
-    for (auto& [key, v] : members_) out[py::str(key.data(), key.size())] = std::move(v);
+    const auto& keys = interned<answer_keys>();
+    for (std::size_t a = 0; a < keys.size(); ++a)
+      if (slots_[a] && PyDict_SetItem(out.ptr(), keys[a], slots_[a].ptr()) < 0) throw py::error_already_set();
     return out;
   }
 
  private:
+  py::object& slot(std::string_view key) {
+    const auto at = std::lower_bound(answer_keys.begin(), answer_keys.end(), key);
+    if (at == answer_keys.end() || *at != key) throw std::logic_error("dexrot: an answer key without a slot");
+    return slots_[static_cast<std::size_t>(at - answer_keys.begin())];
+  }
   py::object value(const dexrot::SmallRational& x) const {
     if (!x.is_small()) return fractions_ ? fraction_type().type(py::str(x.text())) : py::str(x.text());
-    if (!fractions_) {  // x.text() without a temporary std::string
+    if (!fractions_) {  // x.text() straight into an ASCII str
       char text[48];
       char* end = std::to_chars(text, text + 20, x.small_num()).ptr;
       if (x.small_den() != 1) {
         *end++ = '/';
         end = std::to_chars(end, end + 20, x.small_den()).ptr;
       }
-      return py::reinterpret_steal<py::object>(PyUnicode_FromStringAndSize(text, end - text));
+      PyObject* str = PyUnicode_New(end - text, 127);
+      if (str == nullptr) throw py::error_already_set();
+      std::copy(text, end, reinterpret_cast<char*>(PyUnicode_1BYTE_DATA(str)));
+      return py::reinterpret_steal<py::object>(str);
     }
     return fraction_type().make(py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_num())),
                                 py::reinterpret_steal<py::object>(PyLong_FromLongLong(x.small_den())));
   }
   py::object pair(const dexrot::SmallRational& a, const dexrot::SmallRational& b) const {
-    py::list out(2);
-    out[0] = value(a);
-    out[1] = value(b);
-    return out;
+    PyObject* out = PyList_New(2);
+    if (out == nullptr) throw py::error_already_set();
+    py::object list = py::reinterpret_steal<py::object>(out);
+    PyList_SET_ITEM(out, 0, value(a).release().ptr());
+    PyList_SET_ITEM(out, 1, value(b).release().ptr());
+    return list;
   }
 
   bool fractions_;
-  std::vector<std::pair<std::string_view, py::object>> members_;
+  std::array<py::object, answer_keys.size()> slots_;
 };
 
 /// The fast path's answer dict, or nullopt (the JSON path answers).
@@ -365,7 +427,7 @@ std::optional<py::object> fast_query(const py::object& q, bool fractions) {
   DictFields fields(fractions);
   if (!dexrot::io::answer_grip_query(*g, fields)) return std::nullopt;
   if (id) fields.put_object("id", id);
-  fields.put_object("op", py::str(g->op == dexrot::io::GripOp::track ? "track" : "motion"));
+  fields.put_object("op", py::reinterpret_borrow<py::object>(interned<op_names>()[g->op == dexrot::io::GripOp::track]));
   return fields.dict();
 }
 
@@ -392,6 +454,50 @@ py::list query_many(const py::iterable& queries, bool fractions) {
   return out;
 }
 
+/// query()'s `fractions` as pybind11 reads a bool: True, False, None (False)
+/// or an object's __bool__; anything else is a TypeError.
+bool read_flag(PyObject* v) {
+  if (v == Py_True) return true;
+  if (v == Py_False || v == Py_None) return false;
+  PyNumberMethods* number = Py_TYPE(v)->tp_as_number;
+  if (number != nullptr && number->nb_bool != nullptr) {
+    const int r = number->nb_bool(v);
+    if (r == 0 || r == 1) return r == 1;
+    PyErr_Clear();
+  }
+  throw py::type_error("dexrot.query: fractions must be a bool");
+}
+
+/// query(query, *, fractions=False) called by vectorcall (METH_FASTCALL |
+/// METH_KEYWORDS): the arguments read without pybind11's dispatch, which
+/// costs about as much as a grip query itself. C++ exceptions become Python
+/// ones as pybind11 translates them.
+PyObject* query_entry(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  try {
+    if (nargs > 1) throw py::type_error("dexrot.query takes one positional argument (fractions is a keyword)");
+    PyObject* q = nargs == 1 ? args[0] : nullptr;
+    bool fractions = false;
+    const Py_ssize_t keywords = kwnames != nullptr ? PyTuple_GET_SIZE(kwnames) : 0;
+    for (Py_ssize_t a = 0; a < keywords; ++a) {
+      const std::string name = py::reinterpret_borrow<py::str>(PyTuple_GET_ITEM(kwnames, a)).cast<std::string>();
+      if (name == "fractions") fractions = read_flag(args[nargs + a]);
+      else if (name == "query" && q == nullptr) q = args[nargs + a];
+      else throw py::type_error("dexrot.query got an unexpected keyword argument '" + name + "'");
+    }
+    if (q == nullptr) throw py::type_error("dexrot.query missing its argument 'query'");
+    return query(py::reinterpret_borrow<py::object>(q), fractions).release().ptr();
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const py::builtin_exception& e) {
+    e.set_error();
+  } catch (const std::bad_alloc&) {
+    PyErr_NoMemory();
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  }
+  return nullptr;
+}
+
 std::string query_line(const std::string& line) {
   py::gil_scoped_release release;
   return dexrot::io::answer_line(line);
@@ -404,10 +510,13 @@ PYBIND11_MODULE(dexrot, m) {
       "dexrot's exact oracle in-process (the JSON Lines protocol of `dexrot oracle`, tools/io/ORACLE.md).\n"
       "Rationals go in as fractions.Fraction, int or strings such as \"1/3\"; a float is refused\n"
       "(the oracle's parse error). Errors come back as the oracle's {\"error\": {\"code\", \"message\"}} dict.";
-  m.def("query", &query, py::arg("query"), py::kw_only(), py::arg("fractions") = false,
-        "Answers one query dict as one line of `dexrot oracle` would, as a dict (never raises for bad input:\n"
-        "an error answer has \"error\": {\"code\": ..., \"message\": ...}). Rationals in the answer are\n"
-        "strings \"p/q\"; with fractions=True, fractions.Fraction (surds, id, op and error stay as printed).");
+  static PyMethodDef query_def = {
+      "query", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&query_entry)), METH_FASTCALL | METH_KEYWORDS,
+      "query(query, *, fractions=False)\n--\n\n"
+      "Answers one query dict as one line of `dexrot oracle` would, as a dict (never raises for bad input:\n"
+      "an error answer has \"error\": {\"code\": ..., \"message\": ...}). Rationals in the answer are\n"
+      "strings \"p/q\"; with fractions=True, fractions.Fraction (surds, id, op and error stay as printed)."};
+  m.add_object("query", py::reinterpret_steal<py::object>(PyCFunction_NewEx(&query_def, nullptr, m.attr("__name__").ptr())));
   m.def("query_many", &query_many, py::arg("queries"), py::kw_only(), py::arg("fractions") = false,
         "[query(q, fractions=fractions) for q in queries], in one call: a planner's batch.");
   m.def("query_line", &query_line, py::arg("line"),

@@ -100,3 +100,25 @@ def test_values_beyond_64_bits_stay_exact():
     assert a == ref.answer(q, fractions=True)
     assert any(abs(f.numerator) > 2**63 for f in a["M"] + a["D"])  # the mpq fallback was reached
     assert dexrot.query(q) == ref.answer(q)
+
+
+def test_the_answer_keys_come_sorted_and_the_arguments_read_as_before():
+    # The answer dict is built in the JSON path's (sorted) key order.
+    for q in (MOTION[0], TRACK[0], AS_FRACTIONS[0]):
+        for fractions in (False, True):
+            a = dexrot.query(q, fractions=fractions)
+            assert list(a) == sorted(a) and a == dexrot.query(json_path(q), fractions=fractions)
+    # query(query, *, fractions=False), called without pybind11's dispatch.
+    q = MOTION[1]
+    assert dexrot.query(q) == dexrot.query(query=q) == dexrot.query(q, fractions=False) == dexrot.query(q, fractions=None)
+    assert dexrot.query(q, fractions=1) == dexrot.query(q, fractions=True) != dexrot.query(q)
+    for call in (lambda: dexrot.query(q, True), lambda: dexrot.query(), lambda: dexrot.query(q, frac=True),
+                 lambda: dexrot.query(q, fractions="yes"), lambda: dexrot.query(q, query=q)):
+        try:
+            call()
+        except TypeError:
+            continue
+        raise AssertionError("no TypeError")
+    # Fractions read and made through their slots are real Fractions.
+    f = dexrot.query(AS_FRACTIONS[2], fractions=True)["G"][0]
+    assert type(f) is Fraction and f == Fraction(f.numerator, f.denominator) and hash(f) == hash(Fraction(str(f)))
