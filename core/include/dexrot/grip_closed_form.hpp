@@ -27,9 +27,10 @@
 //     s_M = (G_b - v_k) . d_k / L = sigma_k + alpha e1 - lambda e2,
 //     D = G + mu R n_k,  mu = (X_b - G_b) . n_k / L = -(alpha e2 + lambda e1),
 //     M = G + nu R n_k,  nu = (v_k - G_b) . n_k / L = nu_0 + mu,
-// sigma_k = (X_b - v_k) . d_k / L and nu_0 = (v_k - X_b) . n_k / L (D is the
-// foot of X on the force line through G along R n_k, M the foot of G on e_k,
-// which lies on that force line too).
+// sigma_k = (X_b - v_k) . d_k / L and nu_0 = h / L with h = (v_k - X_b) . n_k
+// = det(d_k, X_b - v_k) (D is the foot of X on the force line through G along
+// R n_k, M the foot of G on e_k, which lies on that force line too); h2, the
+// squared distance of X_b from line e_k, is h^2 / L = h nu_0.
 #pragma once
 
 #include "dexrot/tracking.hpp"
@@ -112,8 +113,9 @@ TrackingConstants<FT> tracking_constants(const Grip<FT>& g, const GripConstants<
   t.e1 = dot(gk.d_i, d) / L;
   t.e2 = cross(gk.d_i, d) / L;
   t.sigma_k = dot(r, d) / L;
-  t.nu_0 = -dot(r, t.n_k) / L;
-  t.h2 = squared_distance(gk.X_b, poly.edge_line(k));
+  const FT h = cross(d, r);  // = (v_k - X_b) . n_k
+  t.nu_0 = h / L;
+  t.h2 = h * t.nu_0;  // squared_distance(X_b, line e_k) = h^2 / L
   return t;
 }
 
