@@ -375,11 +375,21 @@ class DictFields {
   void put(std::string_view key, const std::array<dexrot::SmallRational, 2>& a) { slot(key) = pair(a[0], a[1]); }
   void put_object(std::string_view key, py::object v) { slot(key) = std::move(v); }
 
+  // dict() and pair() untrack what they make: the answer's dict and its
+  // [x, y] lists hold only str, int or Fraction values, which refer to no
+  // container, so they can be in no reference cycle, and Python's cycle collector need not walk them (a
+  // planner that keeps its answers made a fifth of the in-process time go to
+  // the collector, issue 21). CPython does the same for tuples and dicts of
+  // such values. A dict you add a container to is tracked again (CPython
+  // does that on insertion); a container appended to an answer's list that
+  // refers back to it is a cycle the collector does not see (ORACLE.md,
+  // "From Python").
   py::dict dict() {
     py::dict out;
     const auto& keys = interned<answer_keys>();
     for (std::size_t a = 0; a < keys.size(); ++a)
       if (slots_[a] && PyDict_SetItem(out.ptr(), keys[a], slots_[a].ptr()) < 0) throw py::error_already_set();
+    PyObject_GC_UnTrack(out.ptr());  // untracked: see above
     return out;
   }
 
@@ -412,8 +422,10 @@ class DictFields {
     py::object list = py::reinterpret_steal<py::object>(out);
     PyList_SET_ITEM(out, 0, value(a).release().ptr());
     PyList_SET_ITEM(out, 1, value(b).release().ptr());
+    PyObject_GC_UnTrack(out);  // untracked: see dict()
     return list;
   }
+
 
   bool fractions_;
   std::array<py::object, answer_keys.size()> slots_;

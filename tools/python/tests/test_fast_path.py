@@ -122,3 +122,19 @@ def test_the_answer_keys_come_sorted_and_the_arguments_read_as_before():
     # Fractions read and made through their slots are real Fractions.
     f = dexrot.query(AS_FRACTIONS[2], fractions=True)["G"][0]
     assert type(f) is Fraction and f == Fraction(f.numerator, f.denominator) and hash(f) == hash(Fraction(str(f)))
+
+
+def test_fast_answers_are_not_walked_by_the_cycle_collector():
+    # The fast path's dict and its [x, y] lists hold only str / int / Fraction
+    # values, so they are untracked (ORACLE.md, "From Python"); the JSON path's
+    # answer is an ordinary tracked dict. Equal either way.
+    import gc
+    for fractions in (False, True):
+        a = dexrot.query(TRACK[0], fractions=fractions)
+        assert not gc.is_tracked(a)
+        assert not any(gc.is_tracked(v) for v in a.values() if isinstance(v, list))
+        assert gc.is_tracked(dexrot.query(json_path(TRACK[0]), fractions=fractions))
+        assert a == dexrot.query(json_path(TRACK[0]), fractions=fractions)
+    # A container put into the dict tracks it again (CPython does that on insertion).
+    a["mine"] = [1, 2]
+    assert gc.is_tracked(a)
