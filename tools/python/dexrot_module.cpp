@@ -377,13 +377,13 @@ class DictFields {
 
   // dict() and pair() untrack what they make: the answer's dict and its
   // [x, y] lists hold only str, int or Fraction values, which refer to no
-  // container, so they can be in no reference cycle, and Python's cycle collector need not walk them (a
-  // planner that keeps its answers made a fifth of the in-process time go to
-  // the collector, issue 21). CPython does the same for tuples and dicts of
-  // such values. A dict you add a container to is tracked again (CPython
-  // does that on insertion); a container appended to an answer's list that
-  // refers back to it is a cycle the collector does not see (ORACLE.md,
-  // "From Python").
+  // container, so they can be in no reference cycle and Python's cycle
+  // collector need not walk them (a planner that keeps its answers spent a
+  // fifth of its in-process time in the collector, issue 21). CPython does
+  // the same for tuples and dicts of such values. A dict you add a container
+  // to is tracked again (CPython does that on insertion); a container appended
+  // to an answer's list that refers back to it is a cycle the collector does
+  // not see (ORACLE.md, "From Python").
   py::dict dict() {
     py::dict out;
     const auto& keys = interned<answer_keys>();
@@ -425,7 +425,6 @@ class DictFields {
     PyObject_GC_UnTrack(out);  // untracked: see dict()
     return list;
   }
-
 
   bool fractions_;
   std::array<py::object, answer_keys.size()> slots_;

@@ -10,7 +10,6 @@
 
 #include "dexrot/surd.hpp"
 
-#include <cmath>
 #include <optional>
 #include <type_traits>
 #include <utility>
